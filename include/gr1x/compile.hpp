@@ -1,0 +1,39 @@
+#pragma once
+/// \file
+/// Spec -> explicit game. Only states reachable from the initial states are built
+/// (CONTRACT §2). Successors are enumerated without trying every valuation: each conjunct
+/// is partially evaluated on the current state (cached by the state's projection onto the
+/// conjunct's support), independent groups of next variables are solved separately and
+/// cached, and next variables are assigned one by one with three-valued pruning.
+
+#include <gr1x/game.hpp>
+#include <gr1x/spec.hpp>
+
+#include <cstdint>
+#include <functional>
+
+namespace gr1x {
+
+struct compile_progress {
+    std::uint64_t states = 0;    ///< discovered so far
+    std::uint64_t expanded = 0;  ///< states whose successors are built
+    std::uint64_t edges = 0;
+};
+
+struct compile_options {
+    /// Stop with limit_error once more states than this are discovered; 0 = no count limit.
+    std::uint64_t max_states = 0;
+    /// Stop with limit_error once the game under construction needs more bytes than this;
+    /// 0 = three quarters of the physical memory.
+    std::uint64_t max_memory_bytes = 0;
+    /// Worker threads; 0 = all cores.
+    unsigned threads = 0;
+    /// Called now and then from the calling thread while the game is built.
+    std::function<void(const compile_progress&)> progress;
+};
+
+/// Builds the explicit game of `s`. A section without liveness lines gets the single goal
+/// `true`, as in slugs. Throws limit_error when a limit of `options` is reached.
+game compile(const spec& s, const compile_options& options = {});
+
+}  // namespace gr1x

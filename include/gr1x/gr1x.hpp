@@ -1,0 +1,18 @@
+#pragma once
+/// \file
+/// Umbrella header: the whole pipeline parse -> spec IR -> compile -> game -> solve.
+///
+///     auto parsed = gr1x::parse_file("arbiter.structuredslugs", gr1x::input_format::structuredslugs);
+///     if (!parsed.spec) { for (auto& d : parsed.errors) std::cerr << gr1x::to_string(d) << '\n'; }
+///     gr1x::game g = gr1x::compile(*parsed.spec);
+///     gr1x::solve_result r = gr1x::solve(g, {.init = gr1x::init_mode::ae});
+
+#include <gr1x/compile.hpp>
+#include <gr1x/diagnostic.hpp>
+#include <gr1x/error.hpp>
+#include <gr1x/expr.hpp>
+#include <gr1x/game.hpp>
+#include <gr1x/parse.hpp>
+#include <gr1x/solve.hpp>
+#include <gr1x/spec.hpp>
+#include <gr1x/state_set.hpp>

@@ -1,0 +1,71 @@
+#pragma once
+/// \file
+/// GR(1) realizability on an explicit game: the nested fixpoint of Bloem et al. (JCSS 2012)
+///
+///     W = νZ. ⋀_j μY. ⋁_i νX. cpre( (Js_j ∧ Z') ∨ Y' ∨ (¬Je_i ∧ X') )
+///
+/// with goals as predicates over steps, evaluated with counter-based attractors in time
+/// linear in the game per attractor. The deadlock-free region is computed first and the
+/// fixpoint runs inside it. Sub-fixpoints for different goals and assumptions run in
+/// parallel; large attractor frontiers are swept level by level. Results do not depend on
+/// the number of threads.
+
+#include <gr1x/game.hpp>
+#include <gr1x/state_set.hpp>
+
+#include <cstdint>
+#include <limits>
+#include <string_view>
+#include <vector>
+
+namespace gr1x {
+
+/// How the initial states are quantified (CONTRACT §2).
+enum class init_mode {
+    ae,   ///< every allowed initial input has some allowed initial output that wins
+    all,  ///< every state allowed by both initial conditions wins
+};
+std::string_view init_mode_name(init_mode m);
+
+struct solve_options {
+    init_mode init = init_mode::ae;
+    unsigned threads = 0;  ///< 0 = all cores
+    /// Stop as soon as the initial condition is lost (Z only shrinks, so the verdict is
+    /// then known); the winning region is left as an over-approximation.
+    bool stop_early = true;
+};
+
+inline constexpr std::uint32_t no_rank = std::numeric_limits<std::uint32_t>::max();
+
+/// What strategy extraction needs about one system goal j, from the last outer iteration:
+/// rank[s] = r when s entered the least fixpoint for goal j in round r (round 0 = the states
+/// from which goal j can be forced next), assumption[s] = the smallest environment goal i
+/// whose greatest fixpoint admitted s in that round. States outside the winning region
+/// have rank no_rank.
+struct goal_ranks {
+    std::vector<std::uint32_t> rank;
+    std::vector<std::uint32_t> assumption;
+};
+
+struct solve_result {
+    bool realizable = false;
+    /// The fixpoint ran to the end, so `winning` and `ranks` are exact. False when the solver
+    /// stopped early on a lost initial condition.
+    bool complete = false;
+    bit_set winning;  ///< states from which the system wins (exact when complete)
+    bit_set safe;     ///< states from which the system can avoid deadlock forever
+    std::vector<goal_ranks> ranks;  ///< per system goal; filled when complete and realizable
+
+    std::uint32_t outer_iterations = 0;
+    std::uint64_t edge_visits = 0;  ///< edges inspected by all attractor sweeps
+};
+
+solve_result solve(const game& g, const solve_options& options = {});
+
+/// Whether the initial condition holds with `winning` as the winning region.
+bool initial_condition_holds(const game& g, const bit_set& winning, init_mode mode);
+
+/// Initial states that lie in `winning`.
+std::uint64_t count_winning_initial(const game& g, const bit_set& winning);
+
+}  // namespace gr1x

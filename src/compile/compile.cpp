@@ -1,0 +1,400 @@
+#include "compile/enumerator.hpp"
+#include "compile/program.hpp"
+#include "compile/state_table.hpp"
+
+#include <gr1x/compile.hpp>
+#include <gr1x/error.hpp>
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_pipeline.h>
+#include <tbb/task_arena.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <string>
+
+namespace gr1x {
+namespace {
+
+using detail::interval;
+using detail::program;
+using detail::section_solver;
+using detail::slot_id;
+
+// A liveness goal is a predicate over a step (s, x', y'). Most read only the source state
+// or only the target state; those are evaluated once per state, not once per edge.
+struct goal_program {
+    enum class reads { nothing, source, target, step } kind;
+    program code;
+};
+
+goal_program classify(program code, std::uint32_t num_vars) {
+    goal_program g{goal_program::reads::step, std::move(code)};
+    const auto& sup = g.code.support;
+    if (sup.empty())
+        g.kind = goal_program::reads::nothing;
+    else if (sup.back() < num_vars)
+        g.kind = goal_program::reads::source;
+    else if (sup.front() >= num_vars)
+        g.kind = goal_program::reads::target;
+    return g;
+}
+
+// Everything compiled from the spec once, shared read-only by all threads.
+struct compiled_spec {
+    state_layout layout;
+    std::uint32_t n;  // variables; slots are 2n
+    std::vector<interval> domains;  // per slot
+    std::vector<std::uint32_t> inputs, outputs;
+    std::unique_ptr<section_solver> env_init, sys_init, env_trans, sys_trans;
+    std::vector<goal_program> goals[2];  // [env, sys]
+    std::vector<std::uint32_t> step_goals[2];  // indices of goals that read the whole step
+
+    explicit compiled_spec(const spec& s) : layout(s.variables), n(static_cast<std::uint32_t>(s.variables.size())) {
+        for (std::uint32_t v = 0; v < n; ++v) (s.variables[v].owner == player::env ? inputs : outputs).push_back(v);
+        domains.resize(2 * std::size_t{n});
+        for (std::uint32_t v = 0; v < n; ++v) domains[v] = domains[n + v] = {s.variables[v].low, s.variables[v].high};
+        auto slots_of = [&](const std::vector<std::uint32_t>& vars, bool next) {
+            std::vector<slot_id> slots;
+            for (std::uint32_t v : vars) slots.push_back(v + (next ? n : 0));
+            return slots;
+        };
+        auto solver = [&](section sec, std::vector<slot_id> free) {
+            std::vector<program> parts;
+            for (const conjunct& c : s[sec])
+                for (expr_id part : detail::split_conjunction(s.exprs, c.formula))
+                    parts.push_back(detail::compile_formula(s.exprs, part, n));
+            return std::make_unique<section_solver>(std::move(parts), std::move(free), layout);
+        };
+        env_init = solver(section::env_init, slots_of(inputs, false));
+        sys_init = solver(section::sys_init, slots_of(outputs, false));
+        env_trans = solver(section::env_trans, slots_of(inputs, true));
+        sys_trans = solver(section::sys_trans, slots_of(outputs, true));
+        const section liveness[2] = {section::env_liveness, section::sys_liveness};
+        for (int p = 0; p < 2; ++p) {
+            for (const conjunct& c : s[liveness[p]]) goals[p].push_back(classify(detail::compile_formula(s.exprs, c.formula, n), n));
+            if (goals[p].empty()) goals[p].push_back(classify(program{{{.value = 1}}, {}}, n));  // slugs' default `1`
+            for (std::uint32_t g = 0; g < goals[p].size(); ++g)
+                if (goals[p][g].kind == goal_program::reads::step) step_goals[p].push_back(g);
+        }
+    }
+
+    // Sets slots [offset, offset + n) to the values of the packed state.
+    void load(std::span<interval> slots, std::span<const std::uint64_t> packed, std::uint32_t offset,
+              const std::vector<std::uint32_t>& vars) const {
+        for (std::uint32_t v : vars) {
+            const std::int64_t x = layout.value(packed, v);
+            slots[offset + v] = {x, x};
+        }
+    }
+    void forget(std::span<interval> slots, std::uint32_t offset, const std::vector<std::uint32_t>& vars) const {
+        for (std::uint32_t v : vars) slots[offset + v] = domains[offset + v];
+    }
+    std::size_t step_goal_count() const { return step_goals[0].size() + step_goals[1].size(); }
+};
+
+// The successors of a batch of consecutive states, as produced by one worker.
+struct expansion {
+    std::uint32_t state_count = 0;
+    std::span<const std::uint64_t> packed;      // the states to expand
+    std::vector<std::uint32_t> choice_counts;   // per state
+    std::vector<std::uint32_t> reply_counts;    // per choice
+    std::vector<std::uint64_t> targets;         // words per reply
+    std::vector<bool> step_goal_bits;           // per reply, per step goal
+
+    void clear() {
+        choice_counts.clear();
+        reply_counts.clear();
+        targets.clear();
+        step_goal_bits.clear();
+    }
+};
+
+// Per-thread successor enumeration.
+class expander {
+public:
+    explicit expander(const compiled_spec& c)
+        : c_(c), slots_(c.domains), env_ws_(c.env_trans->make_workspace()), sys_ws_(c.sys_trans->make_workspace()) {}
+
+    void expand(expansion& e) {
+        const std::uint32_t w = c_.layout.words;
+        for (std::uint32_t k = 0; k < e.state_count; ++k) {
+            const std::span<const std::uint64_t> s(e.packed.data() + std::size_t{k} * w, w);
+            c_.load(slots_, s, 0, c_.inputs);
+            c_.load(slots_, s, 0, c_.outputs);
+            moves_.clear();
+            c_.env_trans->solve(*env_ws_, slots_, moves_);
+            e.choice_counts.push_back(static_cast<std::uint32_t>(moves_.size() / w));
+            for (std::size_t m = 0; m < moves_.size(); m += w) {
+                const std::span<const std::uint64_t> x(moves_.data() + m, w);
+                c_.load(slots_, x, c_.n, c_.inputs);
+                replies_.clear();
+                c_.sys_trans->solve(*sys_ws_, slots_, replies_);
+                e.reply_counts.push_back(static_cast<std::uint32_t>(replies_.size() / w));
+                for (std::size_t r = 0; r < replies_.size(); r += w) {
+                    for (std::uint32_t i = 0; i < w; ++i) e.targets.push_back(x[i] | replies_[r + i]);
+                    if (c_.step_goal_count() > 0) record_step_goals(e, std::span(replies_.data() + r, w));
+                }
+                c_.forget(slots_, c_.n, c_.inputs);
+            }
+        }
+    }
+
+private:
+    void record_step_goals(expansion& e, std::span<const std::uint64_t> y) {
+        c_.load(slots_, y, c_.n, c_.outputs);
+        for (int p = 0; p < 2; ++p)
+            for (std::uint32_t g : c_.step_goals[p])
+                e.step_goal_bits.push_back(eval_.evaluate(c_.goals[p][g].code, slots_) == detail::bool_true);
+        c_.forget(slots_, c_.n, c_.outputs);
+    }
+
+    const compiled_spec& c_;
+    std::vector<interval> slots_;
+    std::unique_ptr<section_solver::workspace> env_ws_, sys_ws_;
+    detail::evaluator eval_;
+    std::vector<std::uint64_t> moves_, replies_;
+};
+
+std::uint64_t physical_memory() {
+    const long pages = sysconf(_SC_PHYS_PAGES);
+    const long page_size = sysconf(_SC_PAGE_SIZE);
+    return pages > 0 && page_size > 0 ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page_size)
+                                      : std::uint64_t{8} << 30;
+}
+
+class builder {
+public:
+    builder(const spec& s, const compile_options& o)
+        : c_(s), options_(o), table_(c_.layout.words), experts_([this] { return expander(c_); }) {
+        memory_limit_ = o.max_memory_bytes ? o.max_memory_bytes : physical_memory() / 4 * 3;
+        parts_.layout = c_.layout;
+        parts_.choice_begin = {0};
+        parts_.reply_begin = {0};
+        step_bits_.resize(c_.step_goal_count());
+        ring_.resize(2 * static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()));
+    }
+
+    game build() {
+        add_initial_states();
+        std::uint32_t level_begin = 0;
+        while (level_begin < table_.size()) {
+            const std::uint32_t level_end = table_.size();
+            expand_level(level_begin, level_end);
+            level_begin = level_end;
+        }
+        report_progress(true);
+        return finish();
+    }
+
+private:
+    static constexpr std::uint32_t batch_states = 64;
+
+    void add_initial_states() {
+        const std::uint32_t w = c_.layout.words;
+        std::vector<interval> slots = c_.domains;
+        auto env_ws = c_.env_init->make_workspace();
+        auto sys_ws = c_.sys_init->make_workspace();
+        std::vector<std::uint64_t> inputs, outputs, state(w);
+        c_.env_init->solve(*env_ws, slots, inputs);
+        for (std::size_t i = 0; i < inputs.size(); i += w) {
+            const std::span<const std::uint64_t> x(inputs.data() + i, w);
+            c_.load(slots, x, 0, c_.inputs);
+            outputs.clear();
+            c_.sys_init->solve(*sys_ws, slots, outputs);
+            for (std::size_t o = 0; o < outputs.size(); o += w) {
+                for (std::uint32_t k = 0; k < w; ++k) state[k] = x[k] | outputs[o + k];
+                parts_.initial.states.push_back(insert(state));
+            }
+            parts_.initial.group_begin.push_back(static_cast<std::uint32_t>(parts_.initial.states.size()));
+            c_.forget(slots, 0, c_.inputs);
+        }
+    }
+
+    node_id insert(std::span<const std::uint64_t> state) {
+        const node_id id = table_.insert(state);
+        if (options_.max_states != 0 && table_.size() > options_.max_states)
+            throw limit_error("state limit reached: more than " + std::to_string(options_.max_states) +
+                              " states (--max-states); " + std::to_string(expanded_) + " states expanded, " +
+                              std::to_string(parts_.reply_target.size() + parts_.reply_begin.size() - 1) + " edges built");
+        return id;
+    }
+
+    void expand_level(std::uint32_t begin, std::uint32_t end) {
+        // Workers read a copy of the level: the table grows (and moves) while they run.
+        frontier_ = table_.copy_states(begin, end);
+        const std::uint32_t w = c_.layout.words;
+        auto batch = [&](expansion& e, std::uint32_t first, std::uint32_t count) -> expansion* {
+            e.clear();
+            e.state_count = count;
+            e.packed = std::span<const std::uint64_t>(frontier_).subspan(std::size_t{first - begin} * w, std::size_t{count} * w);
+            return &e;
+        };
+        if (end - begin <= batch_states) {  // thin levels: a pipeline would cost more than it saves
+            experts_.local().expand(*batch(ring_[0], begin, end - begin));
+            merge(ring_[0]);
+            return;
+        }
+        // At most ring_.size() batches are in flight and they finish in order, so batch k can
+        // reuse the buffers of batch k - ring_.size().
+        std::uint32_t next = begin;
+        std::size_t batches = 0;
+        tbb::parallel_pipeline(
+            ring_.size(),
+            tbb::make_filter<void, expansion*>(tbb::filter_mode::serial_in_order,
+                                               [&](tbb::flow_control& fc) -> expansion* {
+                                                   if (next >= end) {
+                                                       fc.stop();
+                                                       return nullptr;
+                                                   }
+                                                   const std::uint32_t count = std::min(batch_states, end - next);
+                                                   expansion* e = batch(ring_[batches++ % ring_.size()], next, count);
+                                                   next += count;
+                                                   return e;
+                                               }) &
+                tbb::make_filter<expansion*, expansion*>(tbb::filter_mode::parallel,
+                                                         [&](expansion* e) {
+                                                             experts_.local().expand(*e);
+                                                             return e;
+                                                         }) &
+                tbb::make_filter<expansion*, void>(tbb::filter_mode::serial_in_order, [&](expansion* e) { merge(*e); }));
+    }
+
+    void merge(const expansion& e) {
+        const std::uint32_t w = c_.layout.words;
+        std::size_t choice = 0, reply = 0, bit = 0;
+        const std::size_t nbits = step_bits_.size();
+        for (std::uint32_t k = 0; k < e.state_count; ++k) {
+            const std::uint32_t choices = e.choice_counts[k];
+            parts_.choice_begin.push_back(parts_.choice_begin.back() + choices);
+            for (std::uint32_t ch = 0; ch < choices; ++ch, ++choice) {
+                const std::uint32_t replies = e.reply_counts[choice];
+                check_edge_capacity(replies);
+                parts_.reply_begin.push_back(parts_.reply_begin.back() + replies);
+                for (std::uint32_t r = 0; r < replies; ++r, ++reply) {
+                    parts_.reply_target.push_back(insert(std::span(e.targets.data() + reply * w, w)));
+                    for (std::size_t g = 0; g < nbits; ++g) step_bits_[g].push_back(e.step_goal_bits[bit++]);
+                }
+            }
+            ++expanded_;
+        }
+        check_memory();
+        report_progress(false);
+    }
+
+    void check_edge_capacity(std::uint64_t replies) const {
+        const std::uint64_t edges = parts_.reply_target.size() + parts_.reply_begin.size() + replies;
+        if (edges + table_.size() >= (std::uint64_t{1} << 32) - 1)
+            throw limit_error("edge limit reached: the game has more than 2^32 nodes and edges; " +
+                              std::to_string(table_.size()) + " states built");
+    }
+
+    std::uint64_t estimated_bytes() const {
+        const std::uint64_t states = table_.size();
+        const std::uint64_t choices = parts_.reply_begin.size();
+        const std::uint64_t replies = parts_.reply_target.size();
+        // What the builder holds now plus the graph it is about to build (12 bytes per edge, 8 per node).
+        return table_.memory_bytes() + 4 * (states + choices + replies) + replies * step_bits_.size() / 8 +
+               12 * (choices + replies) + 8 * (states + choices);
+    }
+
+    void check_memory() const {
+        if (estimated_bytes() > memory_limit_)
+            throw limit_error("memory limit reached: the game would need more than " + std::to_string(memory_limit_ >> 20) +
+                              " MiB; " + std::to_string(table_.size()) + " states built, " + std::to_string(expanded_) +
+                              " expanded");
+    }
+
+    void report_progress(bool force) {
+        if (!options_.progress) return;
+        const auto now = std::chrono::steady_clock::now();
+        if (!force && now - last_progress_ < std::chrono::milliseconds(250)) return;
+        last_progress_ = now;
+        options_.progress({table_.size(), expanded_, parts_.reply_target.size() + parts_.reply_begin.size() - 1});
+    }
+
+    game finish() {
+        const std::size_t replies = parts_.reply_target.size();
+        parts_.packed_states = table_.release_states();
+        // Owner state of every choice, to evaluate source-state goals per edge.
+        std::vector<node_id> owner(parts_.reply_begin.size() - 1);
+        for (node_id s = 0; s + 1 < parts_.choice_begin.size(); ++s)
+            std::fill(owner.begin() + parts_.choice_begin[s], owner.begin() + parts_.choice_begin[s + 1], s);
+        const std::uint32_t states = static_cast<std::uint32_t>(parts_.choice_begin.size() - 1);
+        std::size_t step_index = 0;
+        for (int p = 0; p < 2; ++p) {
+            auto& out = p == 0 ? parts_.env_goals : parts_.sys_goals;
+            for (const goal_program& g : c_.goals[p]) {
+                if (g.kind == goal_program::reads::step) {
+                    out.push_back(to_bit_set(step_bits_[step_index++]));
+                    continue;
+                }
+                if (g.kind == goal_program::reads::nothing) {
+                    out.emplace_back(replies, g.code.is_constant(true));
+                    continue;
+                }
+                const bool target = g.kind == goal_program::reads::target;
+                const bit_set holds = per_state(g.code, states, target ? c_.n : 0);
+                bit_set edges(replies);
+                for (std::size_t ch = 0; ch + 1 < parts_.reply_begin.size(); ++ch)
+                    for (std::uint32_t r = parts_.reply_begin[ch]; r < parts_.reply_begin[ch + 1]; ++r)
+                        if (holds.contains(target ? parts_.reply_target[r] : owner[ch])) edges.insert(r);
+                out.push_back(std::move(edges));
+            }
+        }
+        return game(std::move(parts_));
+    }
+
+    // The goal evaluated on every state, read as the current (offset 0) or next (offset n) values.
+    bit_set per_state(const program& code, std::uint32_t states, std::uint32_t offset) const {
+        bit_set holds(states);
+        const std::uint32_t w = c_.layout.words;
+        // Word-aligned ranges: each task writes its own words of the bitset.
+        tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, (states + 63) / 64), [&](const auto& words) {
+            std::vector<interval> slots = c_.domains;
+            detail::evaluator eval;
+            for (std::uint32_t word = words.begin(); word != words.end(); ++word)
+                for (std::uint32_t s = word * 64; s < std::min(states, word * 64 + 64); ++s) {
+                    const std::span<const std::uint64_t> packed(parts_.packed_states.data() + std::size_t{s} * w, w);
+                    c_.load(slots, packed, offset, c_.inputs);
+                    c_.load(slots, packed, offset, c_.outputs);
+                    if (eval.evaluate(code, slots) == detail::bool_true) holds.insert(s);
+                }
+        });
+        return holds;
+    }
+
+    static bit_set to_bit_set(const std::vector<bool>& bits) {
+        bit_set out(bits.size());
+        for (std::size_t i = 0; i < bits.size(); ++i)
+            if (bits[i]) out.insert(i);
+        return out;
+    }
+
+    compiled_spec c_;
+    const compile_options& options_;
+    detail::state_table table_;
+    tbb::enumerable_thread_specific<expander> experts_;
+    game_parts parts_;
+    std::vector<std::vector<bool>> step_bits_;
+    std::vector<std::uint64_t> frontier_;
+    std::vector<expansion> ring_;
+    std::uint64_t expanded_ = 0;
+    std::uint64_t memory_limit_ = 0;
+    std::chrono::steady_clock::time_point last_progress_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+game compile(const spec& s, const compile_options& options) {
+    const int threads = options.threads ? static_cast<int>(options.threads) : tbb::info::default_concurrency();
+    tbb::task_arena arena(threads);
+    return arena.execute([&] { return builder(s, options).build(); });
+}
+
+}  // namespace gr1x

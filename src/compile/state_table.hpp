@@ -1,0 +1,86 @@
+#pragma once
+// Packed states with dense ids in discovery order, and an open-addressing index over them.
+// Single writer: only the builder's merge step touches it.
+
+#include <cstdint>
+#include <cstring>
+#include <span>
+#include <vector>
+
+namespace gr1x::detail {
+
+class state_table {
+public:
+    explicit state_table(std::uint32_t words) : words_(words), slots_(1024, 0) {}
+
+    std::uint32_t size() const { return count_; }
+
+    /// The id of `state`, adding it when new.
+    std::uint32_t insert(std::span<const std::uint64_t> state) {
+        if (2 * (std::uint64_t{count_} + 1) > slots_.size()) grow();
+        const std::uint64_t h = hash(state.data());
+        const std::uint64_t tag = h & ~std::uint64_t{0xffffffff};
+        const std::size_t mask = slots_.size() - 1;
+        for (std::size_t i = h & mask;; i = (i + 1) & mask) {
+            const std::uint64_t slot = slots_[i];
+            if (slot == 0) {
+                slots_[i] = tag | (std::uint64_t{count_} + 1);
+                states_.insert(states_.end(), state.begin(), state.end());
+                return count_++;
+            }
+            if ((slot & ~std::uint64_t{0xffffffff}) == tag) {
+                const std::uint32_t id = static_cast<std::uint32_t>(slot) - 1;
+                if (equal(states_.data() + std::size_t{id} * words_, state.data())) return id;
+            }
+        }
+    }
+
+    /// A copy of the states [begin, end), words_ words each.
+    std::vector<std::uint64_t> copy_states(std::uint32_t begin, std::uint32_t end) const {
+        return {states_.begin() + std::size_t{begin} * words_, states_.begin() + std::size_t{end} * words_};
+    }
+
+    /// Hands the packed states over and drops the index.
+    std::vector<std::uint64_t> release_states() {
+        slots_ = {};
+        return std::move(states_);
+    }
+
+    std::size_t memory_bytes() const { return (slots_.capacity() + states_.capacity()) * sizeof(std::uint64_t); }
+
+private:
+    bool equal(const std::uint64_t* a, const std::uint64_t* b) const {
+        return words_ == 1 ? *a == *b : std::memcmp(a, b, words_ * sizeof(std::uint64_t)) == 0;
+    }
+
+    std::uint64_t hash(const std::uint64_t* s) const {
+        std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+        for (std::uint32_t k = 0; k < words_; ++k) {
+            h ^= s[k] + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+            h ^= h >> 31;
+            h *= 0xbf58476d1ce4e5b9ULL;
+            h ^= h >> 29;
+        }
+        return h;
+    }
+
+    void grow() {
+        std::vector<std::uint64_t> old(slots_.size() * 2, 0);
+        old.swap(slots_);
+        const std::size_t mask = slots_.size() - 1;
+        for (std::uint64_t slot : old) {
+            if (slot == 0) continue;
+            const std::uint32_t id = static_cast<std::uint32_t>(slot) - 1;
+            std::size_t i = hash(states_.data() + std::size_t{id} * words_) & mask;
+            while (slots_[i] != 0) i = (i + 1) & mask;
+            slots_[i] = slot;
+        }
+    }
+
+    std::uint32_t words_;
+    std::uint32_t count_ = 0;
+    std::vector<std::uint64_t> slots_;
+    std::vector<std::uint64_t> states_;
+};
+
+}  // namespace gr1x::detail

@@ -1,0 +1,194 @@
+#include "solve/attractor.hpp"
+
+#include <gr1x/solve.hpp>
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+
+namespace gr1x::detail {
+namespace {
+
+// How a sweep touches shared counters and sets: plainly on one thread, atomically when a
+// level is split over threads.
+struct sequential {
+    static bool decrement_to_zero(std::uint32_t& c) { return --c == 0; }
+    static bool contains(const bit_set& s, std::size_t i) { return s.contains(i); }
+    static bool claim(bit_set& s, std::size_t i) {
+        if (s.contains(i)) return false;
+        s.insert(i);
+        return true;
+    }
+};
+
+struct concurrent {
+    static bool decrement_to_zero(std::uint32_t& c) {
+        return std::atomic_ref<std::uint32_t>(c).fetch_sub(1, std::memory_order_relaxed) == 1;
+    }
+    static bool contains(const bit_set& s, std::size_t i) {
+        auto& word = const_cast<std::uint64_t&>(s.words()[i >> 6]);
+        return (std::atomic_ref<std::uint64_t>(word).load(std::memory_order_relaxed) >> (i & 63)) & 1U;
+    }
+    static bool claim(bit_set& s, std::size_t i) {
+        const std::uint64_t bit = std::uint64_t{1} << (i & 63);
+        return (std::atomic_ref<std::uint64_t>(s.words()[i >> 6]).fetch_or(bit, std::memory_order_relaxed) & bit) == 0;
+    }
+};
+
+// Below this many states a level is swept on one thread.
+constexpr std::size_t parallel_level = 4096;
+
+// Sweeps scratch.frontier level by level. visit(policy, t, level, out) inspects the
+// predecessors of a state t that joined at `level` and appends the states that join next.
+template <class Visit>
+void sweep_levels(const game& g, sweep_scratch& scratch, sweep_stats& stats, Visit&& visit) {
+    std::uint64_t visits = 0;
+    for (std::uint32_t level = 0; !scratch.frontier.empty(); ++level) {
+        scratch.next.clear();
+        for (node_id t : scratch.frontier) visits += g.predecessors(t).size();
+        if (scratch.frontier.size() >= parallel_level && tbb::this_task_arena::max_concurrency() > 1) {
+            tbb::enumerable_thread_specific<std::vector<node_id>> found;
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, scratch.frontier.size(), 512), [&](const auto& r) {
+                std::vector<node_id>& out = found.local();
+                for (std::size_t k = r.begin(); k != r.end(); ++k) visit(concurrent{}, scratch.frontier[k], level, out);
+            });
+            for (const std::vector<node_id>& part : found) scratch.next.insert(scratch.next.end(), part.begin(), part.end());
+        } else {
+            for (node_id t : scratch.frontier) visit(sequential{}, t, level, scratch.next);
+        }
+        std::swap(scratch.frontier, scratch.next);
+    }
+    stats.edge_visits += visits;
+}
+
+}  // namespace
+
+scratch_pool::lease scratch_pool::acquire() {
+    std::unique_ptr<sweep_scratch> s;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!free_.empty()) {
+            s = std::move(free_.back());
+            free_.pop_back();
+        }
+    }
+    if (!s) {
+        s = std::make_unique<sweep_scratch>();
+        s->counter.resize(counters_);
+    }
+    return lease(*this, std::move(s));
+}
+
+void scratch_pool::give_back(std::unique_ptr<sweep_scratch> s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    free_.push_back(std::move(s));
+}
+
+bit_set deadlock_losing(const game& g, sweep_scratch& scratch, sweep_stats& stats) {
+    const node_id first_choice = g.num_states();
+    bit_set lose(g.num_states());
+    scratch.frontier.clear();
+    for (node_id s = 0; s < g.num_states(); ++s)
+        for (node_id c : g.choices(s)) {
+            const auto replies = static_cast<std::uint32_t>(g.replies(c).size());
+            scratch.counter[c - first_choice] = replies;
+            if (replies == 0 && sequential::claim(lose, s)) scratch.frontier.push_back(s);
+        }
+    sweep_levels(g, scratch, stats, [&](auto policy, node_id t, std::uint32_t, std::vector<node_id>& out) {
+        using P = decltype(policy);
+        for (node_id c : g.predecessors(t))
+            if (P::decrement_to_zero(scratch.counter[c - first_choice])) {
+                const node_id s = g.owner(c);
+                if (P::claim(lose, s)) out.push_back(s);
+            }
+    });
+    return lose;
+}
+
+bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& z, const bit_set& good_choice,
+                        const bit_set& assumption, sweep_scratch& scratch, sweep_stats& stats) {
+    const node_id first_choice = g.num_states();
+    bit_set trap(g.num_states());
+    scratch.frontier.clear();
+    std::uint64_t visits = 0;
+    // A choice with a good reply never lets the environment win; the others count the replies
+    // that keep the play in Z without satisfying the assumption.
+    open.for_each([&](std::size_t s) {
+        for (node_id c : g.choices(static_cast<node_id>(s))) {
+            if (good_choice.contains(c - first_choice)) continue;
+            const auto targets = g.replies(c);
+            visits += targets.size();
+            std::uint32_t staying = 0;
+            for (std::uint32_t k = 0; k < targets.size(); ++k)
+                staying += !assumption.contains(g.reply_edge(c, k)) && z.contains(targets[k]);
+            scratch.counter[c - first_choice] = staying;
+            if (staying == 0) {
+                trap.insert(s);
+                scratch.frontier.push_back(static_cast<node_id>(s));
+                break;
+            }
+        }
+    });
+    stats.edge_visits += visits;
+    sweep_levels(g, scratch, stats, [&](auto policy, node_id t, std::uint32_t, std::vector<node_id>& out) {
+        using P = decltype(policy);
+        const auto choices = g.predecessors(t);
+        const auto edges = g.predecessor_edges(t);
+        for (std::size_t k = 0; k < choices.size(); ++k) {
+            const node_id c = choices[k];
+            if (good_choice.contains(c - first_choice) || assumption.contains(g.as_reply(edges[k]))) continue;
+            const node_id s = g.owner(c);
+            if (!open.contains(s) || P::contains(trap, s)) continue;
+            if (P::decrement_to_zero(scratch.counter[c - first_choice]) && P::claim(trap, s)) out.push_back(s);
+        }
+    });
+    return trap;
+}
+
+bit_set goal_attractor(const game& g, const bit_set& z, const bit_set& goal, std::vector<std::uint32_t>& rank,
+                       sweep_scratch& scratch, sweep_stats& stats) {
+    const node_id first_choice = g.num_states();
+    bit_set reached(g.num_states());
+    bit_set good_choice(g.num_choices());
+    std::fill(rank.begin(), rank.end(), no_rank);
+    scratch.frontier.clear();
+    std::uint64_t visits = 0;
+    z.for_each([&](std::size_t s) {
+        std::uint32_t pending = 0;
+        for (node_id c : g.choices(static_cast<node_id>(s))) {
+            const auto targets = g.replies(c);
+            visits += targets.size();
+            bool good = false;
+            for (std::uint32_t k = 0; k < targets.size() && !good; ++k)
+                good = goal.contains(g.reply_edge(c, k)) && z.contains(targets[k]);
+            if (good)
+                good_choice.insert(c - first_choice);
+            else
+                ++pending;
+        }
+        scratch.counter[s] = pending;
+        if (pending == 0) {
+            reached.insert(s);
+            rank[s] = 0;
+            scratch.frontier.push_back(static_cast<node_id>(s));
+        }
+    });
+    stats.edge_visits += visits;
+    sweep_levels(g, scratch, stats, [&](auto policy, node_id t, std::uint32_t level, std::vector<node_id>& out) {
+        using P = decltype(policy);
+        for (node_id c : g.predecessors(t)) {
+            const node_id s = g.owner(c);
+            if (!z.contains(s) || P::contains(reached, s) || !P::claim(good_choice, c - first_choice)) continue;
+            if (P::decrement_to_zero(scratch.counter[s]) && P::claim(reached, s)) {
+                rank[s] = level + 1;
+                out.push_back(s);
+            }
+        }
+    });
+    return reached;
+}
+
+}  // namespace gr1x::detail

@@ -1,0 +1,149 @@
+#include "solve/attractor.hpp"
+
+#include <gr1x/solve.hpp>
+
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+
+namespace gr1x {
+namespace {
+
+using detail::scratch_pool;
+using detail::sweep_stats;
+
+class gr1_solver {
+public:
+    gr1_solver(const game& g, const solve_options& o)
+        : g_(g), options_(o), pool_(std::max(g.num_states(), g.num_choices())) {
+        // An assumption that every step satisfies adds nothing to the disjunction over
+        // assumptions (its greatest fixpoint is contained in every other one).
+        const auto& env_goals = g.goals(player::env);
+        for (std::uint32_t i = 0; i < env_goals.size(); ++i)
+            if (env_goals[i].count() != env_goals[i].size()) assumptions_.push_back(i);
+    }
+
+    solve_result run() {
+        solve_result r;
+        bit_set z(g_.num_states(), true);
+        z -= detail::deadlock_losing(g_, *pool_.acquire(), stats_);
+        r.safe = z;
+        const std::size_t k = g_.goals(player::sys).size();
+        r.ranks.resize(k);
+        for (goal_ranks& gr : r.ranks) {
+            gr.rank.assign(g_.num_states(), no_rank);
+            gr.assumption.assign(g_.num_states(), 0);
+        }
+        bool lost = !initial_condition_holds(g_, z, options_.init);
+        while (!(lost && options_.stop_early)) {
+            ++r.outer_iterations;
+            std::vector<bit_set> reach(k);
+            tbb::parallel_for(std::size_t{0}, k, [&](std::size_t j) { reach[j] = least_fixpoint(j, z, r.ranks[j]); });
+            bit_set next = z;
+            for (const bit_set& y : reach) next &= y;
+            if (next == z) break;
+            z = std::move(next);
+            lost = !initial_condition_holds(g_, z, options_.init);
+        }
+        r.complete = !(lost && options_.stop_early);
+        r.realizable = !lost;
+        r.winning = std::move(z);
+        if (!r.complete || !r.realizable) r.ranks.clear();
+        r.edge_visits = stats_.edge_visits.load();
+        return r;
+    }
+
+private:
+    // μY. ⋁_i νX. cpre((Js_j ∧ Z') ∨ Y' ∨ (¬Je_i ∧ X')), recording ranks.
+    bit_set least_fixpoint(std::size_t j, const bit_set& z, goal_ranks& out) {
+        const bit_set& goal = g_.goals(player::sys)[j];
+        if (assumptions_.empty()) {
+            // With no assumption to wait for, the least fixpoint is the attractor to the goal.
+            bit_set y = detail::goal_attractor(g_, z, goal, out.rank, *pool_.acquire(), stats_);
+            std::fill(out.assumption.begin(), out.assumption.end(), 0U);
+            return y;
+        }
+        std::fill(out.rank.begin(), out.rank.end(), no_rank);
+        const node_id first_choice = g_.num_states();
+        // Choices with a reply that reaches the goal inside Z or enters Y.
+        bit_set good_choice(g_.num_choices());
+        std::uint64_t visits = 0;
+        z.for_each([&](std::size_t s) {
+            for (node_id c : g_.choices(static_cast<node_id>(s))) {
+                const auto targets = g_.replies(c);
+                visits += targets.size();
+                for (std::uint32_t k = 0; k < targets.size(); ++k)
+                    if (goal.contains(g_.reply_edge(c, k)) && z.contains(targets[k])) {
+                        good_choice.insert(c - first_choice);
+                        break;
+                    }
+            }
+        });
+        bit_set y(g_.num_states());
+        for (std::uint32_t round = 0;; ++round) {
+            bit_set open = z;
+            open -= y;
+            std::vector<bit_set> x(assumptions_.size());
+            tbb::parallel_for(std::size_t{0}, assumptions_.size(), [&](std::size_t a) {
+                const bit_set& assumption = g_.goals(player::env)[assumptions_[a]];
+                x[a] = open;
+                x[a] -= detail::assumption_trap(g_, open, z, good_choice, assumption, *pool_.acquire(), stats_);
+            });
+            bit_set fresh(g_.num_states());
+            for (std::size_t a = 0; a < x.size(); ++a) {
+                x[a] -= fresh;
+                x[a].for_each([&](std::size_t s) {
+                    out.rank[s] = round;
+                    out.assumption[s] = assumptions_[a];
+                });
+                fresh |= x[a];
+            }
+            if (fresh.empty()) break;
+            y |= fresh;
+            fresh.for_each([&](std::size_t t) {
+                const auto preds = g_.predecessors(static_cast<node_id>(t));
+                visits += preds.size();
+                for (node_id c : preds) good_choice.insert(c - first_choice);
+            });
+        }
+        stats_.edge_visits += visits;
+        return y;
+    }
+
+    const game& g_;
+    const solve_options& options_;
+    scratch_pool pool_;
+    sweep_stats stats_;
+    std::vector<std::uint32_t> assumptions_;  // the environment goals that matter
+};
+
+}  // namespace
+
+std::string_view init_mode_name(init_mode m) { return m == init_mode::ae ? "ae" : "all"; }
+
+bool initial_condition_holds(const game& g, const bit_set& winning, init_mode mode) {
+    const initial_states& init = g.initial();
+    if (mode == init_mode::all)
+        return std::all_of(init.states.begin(), init.states.end(), [&](node_id s) { return winning.contains(s); });
+    for (std::size_t k = 0; k < init.groups(); ++k) {
+        const auto group = init.group(k);
+        if (std::none_of(group.begin(), group.end(), [&](node_id s) { return winning.contains(s); })) return false;
+    }
+    return true;
+}
+
+std::uint64_t count_winning_initial(const game& g, const bit_set& winning) {
+    const auto& states = g.initial().states;
+    return static_cast<std::uint64_t>(
+        std::count_if(states.begin(), states.end(), [&](node_id s) { return winning.contains(s); }));
+}
+
+solve_result solve(const game& g, const solve_options& options) {
+    const int threads = options.threads ? static_cast<int>(options.threads) : tbb::info::default_concurrency();
+    tbb::task_arena arena(threads);
+    return arena.execute([&] { return gr1_solver(g, options).run(); });
+}
+
+}  // namespace gr1x

@@ -1,0 +1,31 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# Tests that read the shared corpus look for it beside the checkout and skip when it is absent.
+get_filename_component(GR1X_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+
+add_executable(gr1x_tests
+  main.cpp
+  support/reference_solver.cpp
+  support/random_spec.cpp
+  unit/expr_test.cpp
+  unit/parse_slugsin_test.cpp
+  unit/parse_structuredslugs_test.cpp
+  unit/program_test.cpp
+  unit/compile_test.cpp
+  unit/solve_test.cpp
+  unit/random_differential_test.cpp
+  unit/corpus_test.cpp
+  cli/cli_test.cpp
+)
+target_include_directories(gr1x_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gr1x_tests PRIVATE gr1x::gr1x Catch2::Catch2 gr1x_build_flags)
+target_compile_definitions(gr1x_tests PRIVATE
+  GR1X_SHARED_DIR="${GR1X_SHARED_DIR}"
+  GR1X_SPECS_DIR="${PROJECT_SOURCE_DIR}/specs"
+  GR1X_CLI="$<TARGET_FILE:gr1x>")
+add_dependencies(gr1x_tests gr1x)
+catch_discover_tests(gr1x_tests PROPERTIES TIMEOUT 900)
+
+add_subdirectory(package)
+add_subdirectory(headers)

@@ -1,0 +1,13 @@
+#pragma once
+// The subcommands of the gr1x tool; each registers itself on the application and, when the
+// command line selects it, stores the function that runs it.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace gr1x::cli {
+
+void add_check_command(CLI::App& app, std::function<int()>& run);
+
+}  // namespace gr1x::cli

@@ -1,0 +1,167 @@
+#include "common.hpp"
+
+#include <fmt/core.h>
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <new>
+
+namespace gr1x::cli {
+
+void common_options::add_to(CLI::App& command) {
+    command.add_option("SPEC", spec_path, "the specification file")->required();
+    command.add_option("--format", format, "input format; default: from the file name (.slugsin, .structuredslugs)")
+        ->check(CLI::IsMember({"slugsin", "structuredslugs"}));
+    command.add_option("--init", init, "initial-state semantics: ae (every allowed input has a winning output; default "
+                                       "for slugs formats) or all (every allowed state wins)")
+        ->check(CLI::IsMember({"ae", "all"}));
+    command.add_option("--threads", threads, "worker threads; 0 = all cores")->default_val(0);
+    command.add_option("--max-states", max_states, "stop with exit code 3 after this many states; 0 = no limit")
+        ->default_val(0);
+    command.add_option("--max-memory", max_memory_mib,
+                       "stop with exit code 3 when the game would need more MiB than this; 0 = 3/4 of the RAM")
+        ->default_val(0);
+    command.add_flag("--json", json, "print the result as one JSON object");
+    command.add_option("-o,--output", output, "write the result to this file (atomically) instead of stdout");
+    command.add_flag("-q,--quiet", quiet, "print only the verdict line, no progress");
+}
+
+gr1x::init_mode common_options::init_mode(input_format) const {
+    // slugs' and gr1c's default is ae; LTLMoP's (a later front end) will be all.
+    return init == "all" ? gr1x::init_mode::all : gr1x::init_mode::ae;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+loaded_spec load_spec(const common_options& o) {
+    const auto start = std::chrono::steady_clock::now();
+    std::optional<input_format> format = o.format.empty() ? format_from_path(o.spec_path) : format_from_name(o.format);
+    if (!format)
+        throw failure{exit_usage, fmt::format("gr1x: error: cannot tell the format of '{}' from its name; "
+                                              "use --format slugsin|structuredslugs",
+                                              o.spec_path)};
+    parse_result parsed = parse_file(o.spec_path, *format);
+    if (!parsed.spec) {
+        constexpr std::size_t shown = 20;
+        std::string message;
+        for (std::size_t k = 0; k < parsed.errors.size() && k < shown; ++k)
+            message += (k ? "\n" : "") + to_string(parsed.errors[k]);
+        if (parsed.errors.size() > shown)
+            message += fmt::format("\ngr1x: {} more errors not shown", parsed.errors.size() - shown);
+        throw failure{exit_bad_input, message};
+    }
+    return {std::move(*parsed.spec), *format, seconds_since(start)};
+}
+
+namespace {
+
+// One self-overwriting status line on stderr, shown only on a terminal and only once the
+// work has taken more than a second.
+class progress_line {
+public:
+    explicit progress_line(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)) {}
+    ~progress_line() {
+        if (shown_) std::fputs("\r\033[K", stderr);
+    }
+    void show(const std::string& text) {
+        if (!enabled_ || seconds_since(start_) < 1.0) return;
+        std::fprintf(stderr, "\r\033[Kgr1x: %s", text.c_str());
+        std::fflush(stderr);
+        shown_ = true;
+    }
+
+private:
+    bool enabled_;
+    bool shown_ = false;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+game build_game(const loaded_spec& s, const common_options& o, double& seconds) {
+    const auto start = std::chrono::steady_clock::now();
+    progress_line line(!o.quiet);
+    const compile_options options{
+        .max_states = o.max_states,
+        .max_memory_bytes = o.max_memory_mib << 20,
+        .threads = o.threads,
+        .progress =
+            [&](const compile_progress& p) {
+                line.show(fmt::format("building the game: {} states ({} expanded), {} edges", p.states, p.expanded,
+                                      p.edges));
+            },
+    };
+    game g = compile(s.spec, options);
+    seconds = seconds_since(start);
+    return g;
+}
+
+void write_output(const common_options& o, const std::string& text) {
+    if (o.output.empty()) {
+        std::cout << text << std::flush;
+        return;
+    }
+    // Write a temporary file beside the target and rename it into place, so that a failed
+    // run never leaves a half-written or clobbered file.
+    const std::filesystem::path target(o.output);
+    const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+    std::string temp = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
+    const int fd = mkstemp(temp.data());
+    if (fd < 0) throw failure{exit_usage, fmt::format("gr1x: error: cannot write '{}': {}", o.output, std::strerror(errno))};
+    std::size_t done = 0;
+    while (done < text.size()) {
+        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            const int err = errno;
+            ::close(fd);
+            std::remove(temp.c_str());
+            throw failure{exit_usage, fmt::format("gr1x: error: cannot write '{}': {}", o.output, std::strerror(err))};
+        }
+        done += static_cast<std::size_t>(n);
+    }
+    const bool synced = ::fsync(fd) == 0;
+    ::close(fd);
+    std::error_code ec;
+    if (synced) std::filesystem::rename(temp, target, ec);
+    if (!synced || ec) {
+        std::remove(temp.c_str());
+        throw failure{exit_usage, fmt::format("gr1x: error: cannot write '{}': {}", o.output,
+                                              synced ? ec.message() : std::strerror(errno))};
+    }
+}
+
+std::uint64_t peak_rss_kib() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<std::uint64_t>(usage.ru_maxrss);
+}
+
+int run_command(const std::function<int()>& body) {
+    try {
+        return body();
+    } catch (const failure& f) {
+        if (!f.message.empty()) std::cerr << f.message << '\n';
+        return f.code;
+    } catch (const limit_error& e) {
+        std::cerr << "gr1x: error: " << e.what() << '\n';
+        return exit_limit;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "gr1x: error: out of memory (try --max-states or --max-memory to stop earlier)\n";
+        return exit_limit;
+    } catch (const std::exception& e) {
+        std::cerr << "gr1x: internal error: " << e.what() << '\n';
+        return exit_internal;
+    }
+}
+
+}  // namespace gr1x::cli

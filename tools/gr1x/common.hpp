@@ -1,0 +1,73 @@
+#pragma once
+// What every gr1x command shares: options, exit codes (CONTRACT §4), loading a spec with
+// diagnostics, progress on a terminal, and writing results (atomically with -o).
+
+#include <gr1x/gr1x.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace gr1x::cli {
+
+enum exit_code : int {
+    exit_ok = 0,
+    exit_bad_input = 1,
+    exit_usage = 2,
+    exit_limit = 3,
+    exit_internal = 4,
+    exit_verify_failed = 5,
+    exit_realizable = 10,
+    exit_unrealizable = 20,
+};
+
+/// A failure that ends the command with `code` after printing `message` to stderr.
+struct failure {
+    int code;
+    std::string message;
+};
+
+struct common_options {
+    std::string spec_path;
+    std::string format;
+    std::string init;
+    unsigned threads = 0;
+    std::uint64_t max_states = 0;
+    std::uint64_t max_memory_mib = 0;
+    bool json = false;
+    std::string output;
+    bool quiet = false;
+
+    void add_to(CLI::App& command);
+    gr1x::init_mode init_mode(input_format format) const;
+};
+
+struct loaded_spec {
+    gr1x::spec spec;
+    input_format format;
+    double parse_seconds;
+};
+
+/// Parses the spec named on the command line; bad input becomes failure{exit_bad_input}.
+loaded_spec load_spec(const common_options& o);
+
+/// Builds the game, showing progress on stderr when it is a terminal and the work is slow.
+game build_game(const loaded_spec& s, const common_options& o, double& seconds);
+
+/// Writes the command's result to stdout, or atomically to the -o file.
+void write_output(const common_options& o, const std::string& text);
+
+/// Seconds since `start`.
+double seconds_since(std::chrono::steady_clock::time_point start);
+
+/// Peak resident memory of this process so far, in KiB.
+std::uint64_t peak_rss_kib();
+
+/// Runs a command body, turning failures and exceptions into messages and exit codes.
+int run_command(const std::function<int()>& body);
+
+}  // namespace gr1x::cli
