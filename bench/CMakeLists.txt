@@ -1,1 +1,18 @@
+# Benchmark runners (not tests): built when GR1X_BUILD_BENCH is ON. See bench/README.md.
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
+# gr1x_bench: runs `gr1x check --json` on every spec of a corpus as a child process and
+# tabulates sizes, times and peak memory (optionally against slugs' EXPECTED.md).
+add_executable(gr1x_bench gr1x_bench.cpp)
+target_compile_features(gr1x_bench PRIVATE cxx_std_20)
+target_link_libraries(gr1x_bench PRIVATE fmt::fmt nlohmann_json::nlohmann_json gr1x_build_flags)
+if(TARGET gr1x)
+  # Default --gr1x: the command-line tool of this build tree.
+  target_compile_definitions(gr1x_bench PRIVATE GR1X_BENCH_DEFAULT_GR1X="$<TARGET_FILE:gr1x>")
+  add_dependencies(gr1x_bench gr1x)
+endif()
+
+# attractor_bench: the solver alone on large synthetic games built through gr1x::game_parts.
+add_executable(attractor_bench attractor_bench.cpp)
+target_link_libraries(attractor_bench PRIVATE gr1x::gr1x fmt::fmt TBB::tbb gr1x_build_flags)

@@ -1,4 +1,5 @@
 find_package(Catch2 2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 include(Catch)
 
 # Tests that read the shared corpus look for it beside the checkout and skip when it is absent.
@@ -19,7 +20,7 @@ add_executable(gr1x_tests
   cli/cli_test.cpp
 )
 target_include_directories(gr1x_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gr1x_tests PRIVATE gr1x::gr1x Catch2::Catch2 gr1x_build_flags)
+target_link_libraries(gr1x_tests PRIVATE gr1x::gr1x Catch2::Catch2 nlohmann_json::nlohmann_json gr1x_build_flags)
 target_compile_definitions(gr1x_tests PRIVATE
   GR1X_SHARED_DIR="${GR1X_SHARED_DIR}"
   GR1X_SPECS_DIR="${PROJECT_SOURCE_DIR}/specs"
@@ -27,5 +28,8 @@ target_compile_definitions(gr1x_tests PRIVATE
 add_dependencies(gr1x_tests gr1x)
 catch_discover_tests(gr1x_tests PROPERTIES TIMEOUT 900)
 
-add_subdirectory(package)
+# The installed library carries sanitizer instrumentation that a plain consumer cannot link.
+if(NOT GR1X_SANITIZE)
+  add_subdirectory(package)
+endif()
 add_subdirectory(headers)

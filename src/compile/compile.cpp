@@ -53,7 +53,7 @@ struct compiled_spec {
     std::vector<std::uint32_t> inputs, outputs;
     std::unique_ptr<section_solver> env_init, sys_init, env_trans, sys_trans;
     std::vector<goal_program> goals[2];  // [env, sys]
-    std::vector<std::uint32_t> step_goals[2];  // indices of goals that read the whole step
+    std::vector<program> step_goal_programs;  // the goals that read the whole step: env's, then sys'
 
     explicit compiled_spec(const spec& s) : layout(s.variables), n(static_cast<std::uint32_t>(s.variables.size())) {
         for (std::uint32_t v = 0; v < n; ++v) (s.variables[v].owner == player::env ? inputs : outputs).push_back(v);
@@ -64,23 +64,24 @@ struct compiled_spec {
             for (std::uint32_t v : vars) slots.push_back(v + (next ? n : 0));
             return slots;
         };
-        auto solver = [&](section sec, std::vector<slot_id> free) {
+        auto solver = [&](section sec, std::vector<slot_id> free, const std::vector<slot_id>& late) {
             std::vector<program> parts;
             for (const conjunct& c : s[sec])
                 for (expr_id part : detail::split_conjunction(s.exprs, c.formula))
                     parts.push_back(detail::compile_formula(s.exprs, part, n));
-            return std::make_unique<section_solver>(std::move(parts), std::move(free), layout);
+            return std::make_unique<section_solver>(std::move(parts), std::move(free), late, layout);
         };
-        env_init = solver(section::env_init, slots_of(inputs, false));
-        sys_init = solver(section::sys_init, slots_of(outputs, false));
-        env_trans = solver(section::env_trans, slots_of(inputs, true));
-        sys_trans = solver(section::sys_trans, slots_of(outputs, true));
+        env_init = solver(section::env_init, slots_of(inputs, false), {});
+        sys_init = solver(section::sys_init, slots_of(outputs, false), {});
+        env_trans = solver(section::env_trans, slots_of(inputs, true), {});
+        // Replies are enumerated once per move: what reads only the state is prepared per state.
+        sys_trans = solver(section::sys_trans, slots_of(outputs, true), slots_of(inputs, true));
         const section liveness[2] = {section::env_liveness, section::sys_liveness};
         for (int p = 0; p < 2; ++p) {
             for (const conjunct& c : s[liveness[p]]) goals[p].push_back(classify(detail::compile_formula(s.exprs, c.formula, n), n));
             if (goals[p].empty()) goals[p].push_back(classify(program{{{.value = 1}}, {}}, n));  // slugs' default `1`
             for (std::uint32_t g = 0; g < goals[p].size(); ++g)
-                if (goals[p][g].kind == goal_program::reads::step) step_goals[p].push_back(g);
+                if (goals[p][g].kind == goal_program::reads::step) step_goal_programs.push_back(goals[p][g].code);
         }
     }
 
@@ -95,7 +96,6 @@ struct compiled_spec {
     void forget(std::span<interval> slots, std::uint32_t offset, const std::vector<std::uint32_t>& vars) const {
         for (std::uint32_t v : vars) slots[offset + v] = domains[offset + v];
     }
-    std::size_t step_goal_count() const { return step_goals[0].size() + step_goals[1].size(); }
 };
 
 // The successors of a batch of consecutive states, as produced by one worker.
@@ -127,18 +127,22 @@ public:
             const std::span<const std::uint64_t> s(e.packed.data() + std::size_t{k} * w, w);
             c_.load(slots_, s, 0, c_.inputs);
             c_.load(slots_, s, 0, c_.outputs);
+            specialize_step_goals(state_goals_, c_.step_goal_programs);
             moves_.clear();
+            c_.env_trans->prepare(*env_ws_, slots_);
             c_.env_trans->solve(*env_ws_, slots_, moves_);
+            c_.sys_trans->prepare(*sys_ws_, slots_);
             e.choice_counts.push_back(static_cast<std::uint32_t>(moves_.size() / w));
             for (std::size_t m = 0; m < moves_.size(); m += w) {
                 const std::span<const std::uint64_t> x(moves_.data() + m, w);
                 c_.load(slots_, x, c_.n, c_.inputs);
+                specialize_step_goals(choice_goals_, state_goals_);
                 replies_.clear();
                 c_.sys_trans->solve(*sys_ws_, slots_, replies_);
                 e.reply_counts.push_back(static_cast<std::uint32_t>(replies_.size() / w));
                 for (std::size_t r = 0; r < replies_.size(); r += w) {
                     for (std::uint32_t i = 0; i < w; ++i) e.targets.push_back(x[i] | replies_[r + i]);
-                    if (c_.step_goal_count() > 0) record_step_goals(e, std::span(replies_.data() + r, w));
+                    if (!choice_goals_.empty()) record_step_goals(e, std::span(replies_.data() + r, w));
                 }
                 c_.forget(slots_, c_.n, c_.inputs);
             }
@@ -146,18 +150,26 @@ public:
     }
 
 private:
+    // Step goals are partially evaluated once per state and once per move, so that each
+    // reply only evaluates what depends on the next outputs (often nothing).
+    void specialize_step_goals(std::vector<program>& out, const std::vector<program>& from) {
+        out.resize(from.size());
+        for (std::size_t g = 0; g < from.size(); ++g) out[g] = detail::specialize(from[g], slots_);
+    }
+
     void record_step_goals(expansion& e, std::span<const std::uint64_t> y) {
-        c_.load(slots_, y, c_.n, c_.outputs);
-        for (int p = 0; p < 2; ++p)
-            for (std::uint32_t g : c_.step_goals[p])
-                e.step_goal_bits.push_back(eval_.evaluate(c_.goals[p][g].code, slots_) == detail::bool_true);
-        c_.forget(slots_, c_.n, c_.outputs);
+        const bool open = std::any_of(choice_goals_.begin(), choice_goals_.end(), [](const program& p) { return !p.is_constant(); });
+        if (open) c_.load(slots_, y, c_.n, c_.outputs);
+        for (const program& p : choice_goals_)
+            e.step_goal_bits.push_back(p.is_constant() ? p.is_constant(true) : eval_.evaluate(p, slots_) == detail::bool_true);
+        if (open) c_.forget(slots_, c_.n, c_.outputs);
     }
 
     const compiled_spec& c_;
     std::vector<interval> slots_;
     std::unique_ptr<section_solver::workspace> env_ws_, sys_ws_;
     detail::evaluator eval_;
+    std::vector<program> state_goals_, choice_goals_;
     std::vector<std::uint64_t> moves_, replies_;
 };
 
@@ -176,7 +188,7 @@ public:
         parts_.layout = c_.layout;
         parts_.choice_begin = {0};
         parts_.reply_begin = {0};
-        step_bits_.resize(c_.step_goal_count());
+        step_bits_.resize(c_.step_goal_programs.size());
         ring_.resize(2 * static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()));
     }
 
@@ -201,11 +213,13 @@ private:
         auto env_ws = c_.env_init->make_workspace();
         auto sys_ws = c_.sys_init->make_workspace();
         std::vector<std::uint64_t> inputs, outputs, state(w);
+        c_.env_init->prepare(*env_ws, slots);
         c_.env_init->solve(*env_ws, slots, inputs);
         for (std::size_t i = 0; i < inputs.size(); i += w) {
             const std::span<const std::uint64_t> x(inputs.data() + i, w);
             c_.load(slots, x, 0, c_.inputs);
             outputs.clear();
+            c_.sys_init->prepare(*sys_ws, slots);
             c_.sys_init->solve(*sys_ws, slots, outputs);
             for (std::size_t o = 0; o < outputs.size(); o += w) {
                 for (std::uint32_t k = 0; k < w; ++k) state[k] = x[k] | outputs[o + k];

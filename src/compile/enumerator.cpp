@@ -14,14 +14,43 @@ constexpr std::uint32_t residual_false = 1;
 // Caches are dropped wholesale once they hold this much; they only speed things up.
 constexpr std::size_t max_residuals = 1 << 20;
 constexpr std::size_t max_cached_words = std::size_t{1} << 25;
+// The whole-answer cache must hit at least as often as it misses to stay on.
+constexpr std::size_t answer_trial = 4096;
 
 std::uint64_t mix(std::uint64_t h, std::uint64_t x) { return (h ^ x) * 0x100000001b3ULL + 0x9e3779b97f4a7c15ULL; }
 
-std::uint32_t bit_width_of(const state_layout& layout, slot_id slot, std::uint32_t num_vars) {
-    return layout.fields[slot % num_vars].width;
+}  // namespace
+
+key_layout::key_layout(const std::vector<slot_id>& slots, const state_layout& layout) {
+    const auto n = static_cast<std::uint32_t>(layout.variables.size());
+    for (slot_id s : slots) {
+        const state_layout::field& f = layout.fields[s % n];
+        if (bits_ + f.width <= 64) fields_.push_back({s, bits_, f.low});
+        bits_ += f.width;
+    }
 }
 
-}  // namespace
+residual_cache::residual_cache(std::uint32_t key_bits) {
+    if (key_bits <= max_table_bits) table_.assign(std::size_t{1} << key_bits, absent);
+}
+
+std::uint32_t residual_cache::find(std::uint64_t key) const {
+    if (!table_.empty()) return table_[key];
+    auto it = map_.find(key);
+    return it == map_.end() ? absent : it->second;
+}
+
+void residual_cache::insert(std::uint64_t key, std::uint32_t id) {
+    if (!table_.empty())
+        table_[key] = id;
+    else
+        map_.emplace(key, id);
+}
+
+void residual_cache::clear() {
+    std::fill(table_.begin(), table_.end(), absent);
+    map_.clear();
+}
 
 std::size_t section_solver::workspace::code_hash::operator()(const std::vector<instruction>& code) const {
     std::uint64_t h = code.size();
@@ -46,58 +75,95 @@ std::uint32_t section_solver::workspace::intern(program&& p) {
 
 void section_solver::workspace::trim() {
     if (residuals.size() < max_residuals && cached_words < max_cached_words) return;
+    // Residual ids change, so everything that refers to them goes too (prepare() runs again
+    // before the next solve, see section_solver::prepare).
     residuals.resize(2);
     residual_ids.clear();
-    for (auto& m : by_known_values) m.clear();
+    for (residual_cache& c : by_known_values) c.clear();
     component_solutions.clear();
+    answers.clear();
     cached_words = 0;
 }
 
-std::uint32_t section_solver::workspace::find(std::uint32_t x) {
-    while (union_find[x] != x) x = union_find[x] = union_find[union_find[x]];
+std::uint32_t section_solver::find(std::vector<std::uint32_t>& parent, std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
     return x;
 }
 
-section_solver::section_solver(std::vector<program> conjuncts, std::vector<slot_id> free_slots, const state_layout& layout)
-    : free_slots_(std::move(free_slots)), layout_(layout), num_vars_(static_cast<std::uint32_t>(layout.variables.size())) {
+section_solver::section_solver(std::vector<program> conjuncts, std::vector<slot_id> free_slots,
+                               const std::vector<slot_id>& late_slots, const state_layout& layout)
+    : answer_key_({}, layout),
+      free_slots_(std::move(free_slots)),
+      layout_(layout),
+      num_vars_(static_cast<std::uint32_t>(layout.variables.size())) {
     free_index_of_slot_.assign(2 * std::size_t{num_vars_}, -1);
     for (std::size_t k = 0; k < free_slots_.size(); ++k) free_index_of_slot_[free_slots_[k]] = static_cast<std::int32_t>(k);
+    std::vector<slot_id> all_known;
     for (program& p : conjuncts) {
-        conjunct_info info{.code = std::move(p), .known_support = {}, .cacheable = true};
-        std::uint32_t bits = 0;
-        for (slot_id s : info.code.support) {
-            if (free_index_of_slot_[s] >= 0) continue;
-            info.known_support.push_back(s);
-            bits += bit_width_of(layout_, s, num_vars_);
-        }
-        info.cacheable = bits <= 64;
-        conjuncts_.push_back(std::move(info));
+        std::vector<slot_id> known;
+        for (slot_id s : p.support)
+            if (free_index_of_slot_[s] < 0) known.push_back(s);
+        const bool late = std::any_of(known.begin(), known.end(), [&](slot_id s) {
+            return std::find(late_slots.begin(), late_slots.end(), s) != late_slots.end();
+        });
+        (late ? late_ : early_).push_back(static_cast<std::uint32_t>(conjuncts_.size()));
+        all_known.insert(all_known.end(), known.begin(), known.end());
+        conjuncts_.push_back({std::move(p), key_layout(known, layout_), late});
     }
+    std::sort(all_known.begin(), all_known.end());
+    all_known.erase(std::unique(all_known.begin(), all_known.end()), all_known.end());
+    answer_key_ = key_layout(all_known, layout_);
 }
 
 std::unique_ptr<section_solver::workspace> section_solver::make_workspace() const {
     auto ws = std::make_unique<workspace>();
-    ws->by_known_values.resize(conjuncts_.size());
+    for (const conjunct_info& c : conjuncts_) ws->by_known_values.emplace_back(c.key.bits());
     ws->domain_values.resize(free_slots_.size());
     ws->union_find.resize(free_slots_.size());
+    ws->early_union_find.resize(free_slots_.size());
     ws->component_of_root.resize(free_slots_.size());
     return ws;
 }
 
 std::uint32_t section_solver::residual_of(workspace& ws, std::uint32_t c, std::span<const interval> slots) const {
     const conjunct_info& info = conjuncts_[c];
-    if (!info.cacheable) return ws.intern(specialize(info.code, slots));
-    std::uint64_t key = 0;
-    for (slot_id s : info.known_support) {
-        const state_layout::field& f = layout_.fields[s % num_vars_];
-        key = (f.width == 64 ? 0 : key << f.width) | static_cast<std::uint64_t>(slots[s].low - f.low);
+    if (!info.key.fits()) return ws.intern(specialize(info.code, slots));
+    const std::uint64_t key = info.key.key(slots);
+    residual_cache& cache = ws.by_known_values[c];
+    std::uint32_t id = cache.find(key);
+    if (id == residual_cache::absent) {
+        id = ws.intern(specialize(info.code, slots));
+        cache.insert(key, id);
     }
-    auto& cache = ws.by_known_values[c];
-    auto it = cache.find(key);
-    if (it != cache.end()) return it->second;
-    const std::uint32_t id = ws.intern(specialize(info.code, slots));
-    cache.emplace(key, id);
     return id;
+}
+
+// Joins, in `parent`, the free slots that one of `residuals` reads together.
+void section_solver::unite(const workspace& ws, std::span<const std::uint32_t> residuals,
+                           std::vector<std::uint32_t>& parent) const {
+    for (std::uint32_t r : residuals) {
+        const std::vector<slot_id>& support = ws.residuals[r].support;
+        for (slot_id s : support)
+            if (free_index_of_slot_[s] < 0) throw internal_error("a residual reads a slot that is neither known nor free");
+        const std::uint32_t first = find(parent, static_cast<std::uint32_t>(free_index_of_slot_[support[0]]));
+        for (slot_id s : support) parent[find(parent, static_cast<std::uint32_t>(free_index_of_slot_[s]))] = first;
+    }
+}
+
+void section_solver::prepare(workspace& ws, std::span<const interval> slots) const {
+    ws.trim();
+    ws.early_false = false;
+    ws.early_active.clear();
+    for (std::uint32_t c : early_) {
+        const std::uint32_t r = residual_of(ws, c, slots);
+        if (r == residual_false) ws.early_false = true;
+        if (r != residual_true) ws.early_active.push_back(r);
+    }
+    std::sort(ws.early_active.begin(), ws.early_active.end());
+    ws.early_active.erase(std::unique(ws.early_active.begin(), ws.early_active.end()), ws.early_active.end());
+    if (ws.early_false) return;
+    std::iota(ws.early_union_find.begin(), ws.early_union_find.end(), 0U);
+    unite(ws, ws.early_active, ws.early_union_find);
 }
 
 std::span<const std::uint64_t> section_solver::all_values(workspace& ws, std::uint32_t free_index) const {
@@ -158,30 +224,48 @@ void section_solver::solve_component(workspace& ws, std::span<interval> slots, c
 }
 
 void section_solver::solve(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const {
-    ws.trim();
-    ws.active.clear();
-    for (std::uint32_t c = 0; c < conjuncts_.size(); ++c) {
+    if (ws.early_false) return;
+    if (!answer_key_.fits() || !ws.answers_on) {
+        solve_uncached(ws, slots, out);
+        return;
+    }
+    const std::uint64_t key = answer_key_.key(slots);
+    if (auto it = ws.answers.find(key); it != ws.answers.end()) {
+        ++ws.answer_hits;
+        out.insert(out.end(), it->second.begin(), it->second.end());
+        return;
+    }
+    const std::size_t first = out.size();
+    solve_uncached(ws, slots, out);
+    ws.answers.emplace(key, std::vector<std::uint64_t>(out.begin() + static_cast<std::ptrdiff_t>(first), out.end()));
+    ws.cached_words += out.size() - first;
+    if (++ws.answer_misses == answer_trial && ws.answer_hits < ws.answer_misses) {
+        ws.answers_on = false;
+        ws.answers.clear();
+    }
+}
+
+void section_solver::solve_uncached(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const {
+    ws.active.assign(ws.early_active.begin(), ws.early_active.end());
+    const std::size_t early_count = ws.active.size();
+    for (std::uint32_t c : late_) {
         const std::uint32_t r = residual_of(ws, c, slots);
         if (r == residual_false) return;
         if (r != residual_true) ws.active.push_back(r);
     }
-    std::sort(ws.active.begin(), ws.active.end());
-    ws.active.erase(std::unique(ws.active.begin(), ws.active.end()), ws.active.end());
+    ws.union_find.assign(ws.early_union_find.begin(), ws.early_union_find.end());
+    if (ws.active.size() > early_count) {
+        unite(ws, std::span(ws.active).subspan(early_count), ws.union_find);
+        std::sort(ws.active.begin(), ws.active.end());
+        ws.active.erase(std::unique(ws.active.begin(), ws.active.end()), ws.active.end());
+    }
 
     // Free slots that share a residual belong to one group.
     const std::uint32_t nfree = static_cast<std::uint32_t>(free_slots_.size());
-    std::iota(ws.union_find.begin(), ws.union_find.end(), 0U);
-    for (std::uint32_t r : ws.active) {
-        const std::vector<slot_id>& support = ws.residuals[r].support;
-        for (slot_id s : support)
-            if (free_index_of_slot_[s] < 0) throw internal_error("a residual reads a slot that is neither known nor free");
-        const std::uint32_t first = ws.find(static_cast<std::uint32_t>(free_index_of_slot_[support[0]]));
-        for (slot_id s : support) ws.union_find[ws.find(static_cast<std::uint32_t>(free_index_of_slot_[s]))] = first;
-    }
     std::fill(ws.component_of_root.begin(), ws.component_of_root.end(), -1);
     std::size_t ncomp = 0;
     for (std::uint32_t k = 0; k < nfree; ++k) {
-        const std::uint32_t root = ws.find(k);
+        const std::uint32_t root = find(ws.union_find, k);
         if (ws.component_of_root[root] < 0) {
             ws.component_of_root[root] = static_cast<std::int32_t>(ncomp);
             if (ws.components.size() <= ncomp) ws.components.emplace_back();
@@ -192,7 +276,7 @@ void section_solver::solve(workspace& ws, std::span<interval> slots, std::vector
         ws.components[static_cast<std::size_t>(ws.component_of_root[root])].vars.push_back(free_slots_[k]);
     }
     for (std::uint32_t r : ws.active) {
-        const std::uint32_t root = ws.find(static_cast<std::uint32_t>(free_index_of_slot_[ws.residuals[r].support[0]]));
+        const std::uint32_t root = find(ws.union_find, static_cast<std::uint32_t>(free_index_of_slot_[ws.residuals[r].support[0]]));
         ws.components[static_cast<std::size_t>(ws.component_of_root[root])].residuals.push_back(r);
     }
 

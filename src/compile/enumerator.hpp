@@ -3,11 +3,13 @@
 // known values for the other slots: the legal environment moves x' of a state, the legal
 // system replies y' of a state and move, or the initial inputs and outputs.
 //
-// Per call: every conjunct is specialized to the known slots, the residual being looked up
-// in a cache keyed by the known values in its support. The residuals then fall apart into
-// groups that share no free slot; each group is solved separately (and cached by the set of
-// its residuals) by assigning its slots one by one, splitting integer domains in halves and
-// pruning with interval evaluation. The solutions are the product of the groups' solutions.
+// Every conjunct is specialized to the known slots, the residual being looked up in a cache
+// keyed by the known values it reads. Conjuncts that read no "late" slot (for the replies:
+// no next input) are specialized once per state by prepare(), the others once per call of
+// solve(). The residuals fall apart into groups that share no free slot; each group is solved
+// separately (and cached by the set of its residuals) by assigning its slots one by one,
+// splitting integer domains in halves and pruning with interval evaluation. The solutions
+// are the product of the groups' solutions.
 
 #include "compile/program.hpp"
 
@@ -21,11 +23,52 @@
 
 namespace gr1x::detail {
 
+/// Packs the values of some slots into one number, each as (value - low) at its own shift.
+class key_layout {
+public:
+    key_layout(const std::vector<slot_id>& slots, const state_layout& layout);
+    /// Whether the key fits 64 bits; otherwise it must not be used.
+    bool fits() const { return bits_ <= 64; }
+    std::uint32_t bits() const { return bits_; }
+    std::uint64_t key(std::span<const interval> slots) const {
+        std::uint64_t k = 0;
+        for (const field& f : fields_) k |= static_cast<std::uint64_t>(slots[f.slot].low - f.low) << f.shift;
+        return k;
+    }
+
+private:
+    struct field {
+        slot_id slot;
+        std::uint32_t shift;
+        std::int64_t low;
+    };
+    std::vector<field> fields_;
+    std::uint32_t bits_ = 0;
+};
+
+/// Residual ids by the known values a conjunct reads: a direct table when those values span
+/// few bits, a hash map otherwise.
+class residual_cache {
+public:
+    explicit residual_cache(std::uint32_t key_bits);
+    static constexpr std::uint32_t absent = ~std::uint32_t{0};
+    std::uint32_t find(std::uint64_t key) const;
+    void insert(std::uint64_t key, std::uint32_t id);
+    void clear();
+
+private:
+    static constexpr std::uint32_t max_table_bits = 12;
+    std::vector<std::uint32_t> table_;
+    std::unordered_map<std::uint64_t, std::uint32_t> map_;
+};
+
 class section_solver {
 public:
     /// `free_slots` in the order their solutions are enumerated (ascending values, the first
-    /// slot varying slowest); `layout` packs the solutions.
-    section_solver(std::vector<program> conjuncts, std::vector<slot_id> free_slots, const state_layout& layout);
+    /// slot varying slowest); `late_slots` are known slots that change between calls of solve()
+    /// without a new prepare(); `layout` packs the solutions.
+    section_solver(std::vector<program> conjuncts, std::vector<slot_id> free_slots, const std::vector<slot_id>& late_slots,
+                   const state_layout& layout);
 
     struct component {
         std::vector<slot_id> vars;             // free slots, ascending free index
@@ -38,7 +81,6 @@ public:
         std::uint32_t intern(program&& p);
         /// Drops every cache once they hold too much; they only speed things up.
         void trim();
-        std::uint32_t find(std::uint32_t x);
 
         struct code_hash {
             std::size_t operator()(const std::vector<instruction>& code) const;
@@ -50,10 +92,20 @@ public:
         evaluator eval;
         std::vector<program> residuals{program{{{.value = 1}}, {}}, program{{{.value = 0}}, {}}};  // ids 0, 1
         std::unordered_map<std::vector<instruction>, std::uint32_t, code_hash> residual_ids;
-        std::vector<std::unordered_map<std::uint64_t, std::uint32_t>> by_known_values;  // per conjunct
+        std::vector<residual_cache> by_known_values;  // per conjunct
         std::unordered_map<std::vector<std::uint32_t>, std::vector<std::uint64_t>, ids_hash> component_solutions;
+        // Whole answers keyed by every known value the section reads; switched off when it
+        // rarely hits (each call reads different values).
+        std::unordered_map<std::uint64_t, std::vector<std::uint64_t>> answers;
+        std::size_t answer_hits = 0, answer_misses = 0;
+        bool answers_on = true;
         std::vector<std::vector<std::uint64_t>> domain_values;  // per free slot, built on first use
         std::size_t cached_words = 0;
+
+        // What prepare() found: the residuals of the early conjuncts and their grouping.
+        bool early_false = false;
+        std::vector<std::uint32_t> early_active;
+        std::vector<std::uint32_t> early_union_find;
 
         // Scratch reused across calls.
         std::vector<std::uint32_t> active;
@@ -65,6 +117,9 @@ public:
     };
     std::unique_ptr<workspace> make_workspace() const;
 
+    /// Specializes the conjuncts that read no late slot. Call it whenever any other known slot changes.
+    void prepare(workspace& ws, std::span<const interval> slots) const;
+
     /// Appends each solution to `out` as a packed partial state (layout.words words holding
     /// only the free variables). `slots` must hold single values for every slot a conjunct
     /// reads apart from the free ones, and the full domain for the free slots; it is left so.
@@ -73,16 +128,21 @@ public:
 private:
     struct conjunct_info {
         program code;
-        std::vector<slot_id> known_support;  // support minus the free slots
-        bool cacheable;                       // the known values fit a 64-bit key
+        key_layout key;
+        bool late;  // reads a late slot
     };
 
     std::uint32_t residual_of(workspace& ws, std::uint32_t c, std::span<const interval> slots) const;
+    void unite(const workspace& ws, std::span<const std::uint32_t> residuals, std::vector<std::uint32_t>& parent) const;
+    static std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t x);
+    void solve_uncached(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const;
     void solve_component(workspace& ws, std::span<interval> slots, const component& comp,
                          std::vector<std::uint64_t>& solutions) const;
     std::span<const std::uint64_t> all_values(workspace& ws, std::uint32_t free_index) const;
 
     std::vector<conjunct_info> conjuncts_;
+    std::vector<std::uint32_t> early_, late_;  // conjunct indices
+    key_layout answer_key_;                    // every known slot some conjunct reads
     std::vector<slot_id> free_slots_;
     std::vector<std::int32_t> free_index_of_slot_;  // -1 when not free
     const state_layout& layout_;

@@ -32,6 +32,10 @@ constexpr std::array<std::string_view, 28> operators = {
 
 enum class kind { word, number, op, end };
 
+bool is_arithmetic(std::string_view op) {
+    return op == "+" || op == "=" || op == "!=" || op == "<" || op == "<=" || op == ">" || op == ">=";
+}
+
 struct token {
     kind k;
     std::string_view text;
@@ -107,7 +111,7 @@ private:
         return false;
     }
     [[noreturn]] void unexpected(const token& t, std::string_view wanted = {}) const {
-        std::string what = t.k == kind::end ? "the end of the line" : "'" + std::string(t.text) + "'";
+        std::string what = t.k == kind::end ? "end of line" : "'" + std::string(t.text) + "'";
         throw line_error{t.column, "unexpected " + what + (wanted.empty() ? "" : ", expected " + std::string(wanted))};
     }
     void expect(std::string_view op) {
@@ -195,6 +199,9 @@ private:
             auto [var, next] = resolve(t);
             if (b_.spec().variables[var].type == expr_type::boolean) {
                 ++pos_;
+                if (peek().k == kind::op && is_arithmetic(peek().text))
+                    throw line_error{t.column, "Boolean variable '" + b_.spec().variables[var].name +
+                                                   "' cannot be used in an integer expression"};
                 return b_.exprs().variable(var, expr_type::boolean, next);
             }
             return comparison();

@@ -1,0 +1,121 @@
+// The command-line contract (CONTRACT §3-5): output, exit codes, JSON, -o, errors.
+
+#include "support/run_process.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+using gr1x::test::read_file;
+using gr1x::test::run_process;
+
+namespace {
+
+const std::string gr1x_cli = GR1X_CLI;
+const std::string specs = GR1X_SPECS_DIR;
+
+std::string write_temp(const std::string& name, const std::string& text) {
+    const std::string path = "/tmp/gr1x_cli_test_" + name;
+    std::ofstream(path) << text;
+    return path;
+}
+
+std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+
+const char* unrealizable = "[INPUT]\na\n[OUTPUT]\nb\n[SYS_TRANS]\nb' <-> a\n[SYS_LIVENESS]\nb & a'\n";
+
+}  // namespace
+
+TEST_CASE("check prints the verdict first and exits 10 or 20", "[cli]") {
+    auto r = run_process(gr1x_cli + " check " + specs + "/slugs/delivery.structuredslugs");
+    CHECK(r.exit_code == 10);
+    CHECK(first_line(r.out) == "REALIZABLE");
+    CHECK(r.out.find("states") != std::string::npos);
+    auto u = run_process(gr1x_cli + " check " + write_temp("u.structuredslugs", unrealizable));
+    CHECK(u.exit_code == 20);
+    CHECK(first_line(u.out) == "UNREALIZABLE");
+    auto q = run_process(gr1x_cli + " check --quiet " + specs + "/slugs/delivery.structuredslugs");
+    CHECK(q.out == "REALIZABLE\n");
+}
+
+TEST_CASE("check --json prints the contract's fields", "[cli]") {
+    auto r = run_process(gr1x_cli + " check --json --init all --threads 1 " + specs + "/slugs/delivery.structuredslugs");
+    REQUIRE(r.exit_code == 10);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j.at("realizable") == true);
+    CHECK(j.at("init") == "all");
+    CHECK(j.at("inputs") == nlohmann::json::array({"door_open"}));
+    CHECK(j.at("outputs") == nlohmann::json::array({"x", "y", "carrying"}));
+    for (const char* field : {"states", "env_nodes", "edges", "initial_states", "winning_initial_states"})
+        CHECK(j.at(field).get<std::uint64_t>() > 0);
+    CHECK(j.at("edges").get<std::uint64_t>() > j.at("env_nodes").get<std::uint64_t>());
+    for (const char* phase : {"parse", "compile", "solve"}) CHECK(j.at("seconds").at(phase).get<double>() >= 0);
+    // An early stop leaves the winning count open; --no-early-stop counts it.
+    const std::string u = write_temp("u.structuredslugs", unrealizable);
+    auto early = nlohmann::json::parse(run_process(gr1x_cli + " check --json " + u).out);
+    CHECK(early.at("realizable") == false);
+    auto full = nlohmann::json::parse(run_process(gr1x_cli + " check --json --no-early-stop " + u).out);
+    CHECK(full.at("complete") == true);
+    CHECK(full.at("winning_initial_states") == 0);
+}
+
+TEST_CASE("bad input exits 1 with FILE:LINE:COL diagnostics and no verdict", "[cli]") {
+    const std::string bad = write_temp("bad.structuredslugs", "[INPUT]\nx:0...3\n[SYS_TRANS]\nx = y\n");
+    auto r = run_process(gr1x_cli + " check " + bad);
+    CHECK(r.exit_code == 1);
+    CHECK(r.out.empty());
+    CHECK(first_line(r.err) == bad + ":4:5: error: unknown variable 'y'");
+    auto missing = run_process(gr1x_cli + " check /nonexistent/spec.slugsin");
+    CHECK(missing.exit_code == 1);
+    CHECK(missing.err.find("/nonexistent/spec.slugsin: error: cannot read the file") == 0);
+}
+
+TEST_CASE("bad usage exits 2", "[cli]") {
+    CHECK(run_process(gr1x_cli).exit_code == 2);
+    CHECK(run_process(gr1x_cli + " frobnicate x").exit_code == 2);
+    CHECK(run_process(gr1x_cli + " check").exit_code == 2);
+    CHECK(run_process(gr1x_cli + " check --init sometimes " + specs + "/slugs/delivery.structuredslugs").exit_code == 2);
+    CHECK(run_process(gr1x_cli + " check --threads many " + specs + "/slugs/delivery.structuredslugs").exit_code == 2);
+    auto unknown_format = run_process(gr1x_cli + " check " + write_temp("spec.txt", unrealizable));
+    CHECK(unknown_format.exit_code == 2);
+    CHECK(unknown_format.err.find("--format") != std::string::npos);
+    CHECK(run_process(gr1x_cli + " check --format structuredslugs " + write_temp("spec.txt", unrealizable)).exit_code == 20);
+}
+
+TEST_CASE("--help describes the commands and options", "[cli]") {
+    auto top = run_process(gr1x_cli + " --help");
+    CHECK(top.exit_code == 0);
+    CHECK(top.out.find("check") != std::string::npos);
+    CHECK(top.out.find("Exit codes") != std::string::npos);
+    auto check = run_process(gr1x_cli + " check --help");
+    CHECK(check.exit_code == 0);
+    for (const char* option : {"--format", "--init", "--threads", "--max-states", "--json", "--output", "--quiet"})
+        CHECK(check.out.find(option) != std::string::npos);
+}
+
+TEST_CASE("--max-states stops with exit 3 and says how far it got", "[cli]") {
+    auto r = run_process(gr1x_cli + " check --max-states 5 " + specs + "/slugs/ring40.structuredslugs");
+    CHECK(r.exit_code == 3);
+    CHECK(r.out.empty());
+    CHECK(r.err.find("state limit reached: more than 5 states") != std::string::npos);
+}
+
+TEST_CASE("-o writes the result atomically and leaves the file alone on failure", "[cli]") {
+    const std::string out = "/tmp/gr1x_cli_test_result.json";
+    std::remove(out.c_str());
+    auto r = run_process(gr1x_cli + " check --json -o " + out + " " + specs + "/slugs/delivery.structuredslugs");
+    CHECK(r.exit_code == 10);
+    CHECK(r.out.empty());
+    CHECK(nlohmann::json::parse(read_file(out)).at("realizable") == true);
+    const std::string before = read_file(out);
+    const std::string bad = write_temp("bad2.slugsin", "[INPUT]\na\n[SYS_TRANS]\n& a\n");
+    CHECK(run_process(gr1x_cli + " check --json -o " + out + " " + bad).exit_code == 1);
+    CHECK(read_file(out) == before);
+    CHECK(run_process(gr1x_cli + " check --max-states 2 -o " + out + " " + specs + "/slugs/ring40.structuredslugs").exit_code == 3);
+    CHECK(read_file(out) == before);
+    CHECK(run_process(gr1x_cli + " check -o /nonexistent/dir/out.txt " + specs + "/slugs/delivery.structuredslugs").exit_code == 2);
+}

@@ -1,1 +1,11 @@
-
+# Every public header must compile on its own: one generated translation unit per header.
+file(GLOB public_headers RELATIVE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/include/gr1x/*.hpp)
+set(header_units)
+foreach(header IN LISTS public_headers)
+  string(MAKE_C_IDENTIFIER ${header} unit)
+  set(unit_file ${CMAKE_CURRENT_BINARY_DIR}/${unit}.cpp)
+  file(CONFIGURE OUTPUT ${unit_file} CONTENT "#include <${header}>\n")
+  list(APPEND header_units ${unit_file})
+endforeach()
+add_library(gr1x_header_check OBJECT ${header_units})
+target_link_libraries(gr1x_header_check PRIVATE gr1x::gr1x gr1x_build_flags)

@@ -1,0 +1,191 @@
+#include "support/game_helpers.hpp"
+
+#include <gr1x/compile.hpp>
+#include <gr1x/error.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+using namespace gr1x;
+using gr1x::test::compile_text;
+using gr1x::test::state_with;
+using gr1x::test::values_of;
+
+TEST_CASE("an unconstrained game has every valuation, move and reply", "[compile]") {
+    const game g = compile_text("[INPUT]\na\n[OUTPUT]\nb\n");
+    CHECK(g.num_states() == 4);
+    CHECK(g.num_choices() == 8);
+    CHECK(g.num_replies() == 16);
+    CHECK(g.num_edges() == 24);
+    // ae groups: one per initial input, each with both outputs.
+    REQUIRE(g.initial().groups() == 2);
+    CHECK(g.initial().group(0).size() == 2);
+    CHECK(g.initial().states.size() == 4);
+    for (node_id s = 0; s < g.num_states(); ++s)
+        for (node_id c : g.choices(s)) CHECK(g.owner(c) == s);
+}
+
+TEST_CASE("only states reachable from the initial states are built", "[compile]") {
+    const game g = compile_text(R"([INPUT]
+a
+[OUTPUT]
+b
+[ENV_INIT]
+!a
+[SYS_INIT]
+!b
+[SYS_TRANS]
+b' <-> a'
+)");
+    REQUIRE(g.num_states() == 2);
+    CHECK(values_of(g, 0) == std::vector<std::int64_t>{0, 0});
+    CHECK(values_of(g, 1) == std::vector<std::int64_t>{1, 1});
+    CHECK(g.initial().states == std::vector<node_id>{0});
+    for (node_id s = 0; s < 2; ++s) {
+        REQUIRE(g.choices(s).size() == 2);
+        for (node_id c : g.choices(s)) CHECK(g.replies(c).size() == 1);
+    }
+    // Predecessor lists mirror the successor lists.
+    std::size_t preds = 0;
+    for (node_id t = 0; t < 2; ++t) {
+        const auto p = g.predecessors(t);
+        const auto e = g.predecessor_edges(t);
+        REQUIRE(p.size() == e.size());
+        for (std::size_t k = 0; k < p.size(); ++k) CHECK(g.replies(p[k])[g.as_reply(e[k]) - g.reply_edge(p[k], 0)] == t);
+        preds += p.size();
+    }
+    CHECK(preds == g.num_replies());
+}
+
+TEST_CASE("integers are enumerated over their domain and constrained exactly", "[compile]") {
+    const game g = compile_text(R"([INPUT]
+x:2...5
+[ENV_INIT]
+x = 2
+[ENV_TRANS]
+x' = x + 1 | x = 5 & x' = 2
+)");
+    CHECK(g.num_states() == 4);
+    for (node_id s = 0; s < g.num_states(); ++s) {
+        REQUIRE(g.choices(s).size() == 1);
+        const node_id t = g.replies(g.choices(s)[0])[0];
+        CHECK(g.value(t, 0) == (g.value(s, 0) == 5 ? 2 : g.value(s, 0) + 1));
+    }
+}
+
+TEST_CASE("deadlocks appear as states without choices and choices without replies", "[compile]") {
+    const game g = compile_text(R"([INPUT]
+a
+[OUTPUT]
+b
+[ENV_INIT]
+!a
+[SYS_INIT]
+!b
+[ENV_TRANS]
+!b
+[SYS_TRANS]
+a' -> FALSE
+)");
+    // From (0,0): the env may pick a'=0 (reply b'=0 or 1) or a'=1 (no reply).
+    const node_id s0 = state_with(g, {0, 0});
+    REQUIRE(g.choices(s0).size() == 2);
+    std::multiset<std::size_t> replies;
+    for (node_id c : g.choices(s0)) replies.insert(g.replies(c).size());
+    CHECK(replies == std::multiset<std::size_t>{0, 2});
+    // From (0,1) the environment has no legal move at all.
+    CHECK(g.choices(state_with(g, {0, 1})).empty());
+}
+
+TEST_CASE("liveness goals become sets of reply edges", "[compile]") {
+    const game g = compile_text(R"([INPUT]
+a
+[OUTPUT]
+b
+[ENV_LIVENESS]
+a
+b'
+a & b'
+TRUE
+[SYS_LIVENESS]
+a' <-> b
+)");
+    REQUIRE(g.goals(player::env).size() == 4);
+    REQUIRE(g.goals(player::sys).size() == 1);
+    for (node_id s = 0; s < g.num_states(); ++s) {
+        const std::vector<node_id> choices(g.choices(s).begin(), g.choices(s).end());
+        for (node_id c : choices) {
+            const auto targets = g.replies(c);
+            for (std::uint32_t k = 0; k < targets.size(); ++k) {
+                const reply_id e = g.reply_edge(c, k);
+                const node_id t = targets[k];
+                const bool a = g.value(s, 0) == 1, b = g.value(s, 1) == 1;
+                const bool a_next = g.value(t, 0) == 1, b_next = g.value(t, 1) == 1;
+                CHECK(g.goals(player::env)[0].contains(e) == a);
+                CHECK(g.goals(player::env)[1].contains(e) == b_next);
+                CHECK(g.goals(player::env)[2].contains(e) == (a && b_next));
+                CHECK(g.goals(player::env)[3].contains(e));
+                CHECK(g.goals(player::sys)[0].contains(e) == (a_next == b));
+            }
+        }
+    }
+}
+
+TEST_CASE("an empty liveness section is the single goal true", "[compile]") {
+    const game g = compile_text("[INPUT]\na\n");
+    REQUIRE(g.goals(player::env).size() == 1);
+    REQUIRE(g.goals(player::sys).size() == 1);
+    CHECK(g.goals(player::sys)[0].count() == g.num_replies());
+}
+
+TEST_CASE("the initial condition may be unsatisfiable for either player", "[compile]") {
+    const game none = compile_text("[INPUT]\na\n[ENV_INIT]\na & !a\n");
+    CHECK(none.initial().groups() == 0);
+    CHECK(none.num_states() == 0);
+    const game empty_group = compile_text("[INPUT]\na\n[OUTPUT]\nb\n[SYS_INIT]\na -> FALSE\n");
+    REQUIRE(empty_group.initial().groups() == 2);
+    CHECK(empty_group.initial().group(0).size() + empty_group.initial().group(1).size() == 2);
+    CHECK((empty_group.initial().group(0).empty() || empty_group.initial().group(1).empty()));
+}
+
+TEST_CASE("--max-states stops the build with a limit_error that says how far it got", "[compile]") {
+    const std::string counter = "[OUTPUT]\nc:0...99\n[SYS_INIT]\nc = 0\n[SYS_TRANS]\nc' = c + 1 | c = 99\n";
+    CHECK(compile_text(counter).num_states() == 100);
+    compile_options limited;
+    limited.max_states = 10;
+    try {
+        compile(gr1x::test::parse_ok(counter, input_format::structuredslugs), limited);
+        FAIL("expected a limit_error");
+    } catch (const limit_error& e) {
+        CHECK(std::string(e.what()).find("more than 10 states") != std::string::npos);
+    }
+    compile_options tiny_memory;
+    tiny_memory.max_memory_bytes = 1000;
+    CHECK_THROWS_AS(compile(gr1x::test::parse_ok(counter, input_format::structuredslugs), tiny_memory), limit_error);
+}
+
+TEST_CASE("the game does not depend on the number of threads", "[compile]") {
+    std::ifstream in(std::string(GR1X_SPECS_DIR) + "/slugs/ring40.structuredslugs");
+    REQUIRE(in);
+    std::stringstream text;
+    text << in.rdbuf();
+    const spec s = gr1x::test::parse_ok(text.str(), input_format::structuredslugs);
+    compile_options one, all;
+    one.threads = 1;
+    all.threads = 0;
+    const game a = compile(s, one);
+    const game b = compile(s, all);
+    REQUIRE(a.num_states() == b.num_states());
+    REQUIRE(a.num_replies() == b.num_replies());
+    CHECK(a.num_states() == 420);  // 20 positions x (no request or one of 20), of 2^40 valuations
+    for (node_id n = 0; n < a.num_nodes(); ++n) {
+        const auto sa = a.is_choice(n) ? a.replies(n) : a.choices(n);
+        const auto sb = b.is_choice(n) ? b.replies(n) : b.choices(n);
+        REQUIRE(std::equal(sa.begin(), sa.end(), sb.begin(), sb.end()));
+    }
+    for (node_id n = 0; n < a.num_states(); ++n) CHECK(values_of(a, n) == values_of(b, n));
+}

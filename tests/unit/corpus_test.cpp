@@ -1,0 +1,106 @@
+// Verdicts on the public slugs corpus must match the table measured with slugs itself
+// (../shared/corpus/slugs/EXPECTED.md). Skips when the shared folder is not beside the checkout.
+
+#include <gr1x/gr1x.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace gr1x;
+
+namespace {
+
+struct expected_row {
+    std::string file;
+    std::string ae, all;  // "yes", "no", or anything else for unknown
+};
+
+std::vector<std::string> cells(const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream in(line);
+    std::string cell;
+    while (std::getline(in, cell, '|')) {
+        const auto first = cell.find_first_not_of(' ');
+        const auto last = cell.find_last_not_of(' ');
+        out.push_back(first == std::string::npos ? "" : cell.substr(first, last - first + 1));
+    }
+    return out;
+}
+
+std::vector<expected_row> read_expected(const fs::path& table) {
+    std::vector<expected_row> rows;
+    std::ifstream in(table);
+    for (std::string line; std::getline(in, line);) {
+        const std::vector<std::string> c = cells(line);
+        // "| file | ae | all | ..." splits into "", file, ae, all, ...
+        if (c.size() < 4 || c[1].empty() || c[1] == "file" || c[1].find("---") != std::string::npos) continue;
+        rows.push_back({c[1], c[2], c[3]});
+    }
+    return rows;
+}
+
+// The files that carry this row's spec: the slugsin file itself and its structured source.
+std::vector<std::pair<fs::path, input_format>> inputs_of(const fs::path& root, const std::string& file) {
+    std::vector<std::pair<fs::path, input_format>> out{{root / file, input_format::slugsin}};
+    const fs::path stem = (root / file).replace_extension();
+    for (const char* ext : {".structuredslugs", ".structureslugs"})
+        if (fs::exists(fs::path(stem).replace_extension(ext)))
+            out.push_back({fs::path(stem).replace_extension(ext), input_format::structuredslugs});
+    return out;
+}
+
+// The test decides what fits these limits quickly; bench/ measures the rest.
+constexpr std::uint64_t max_states = 400'000;
+constexpr std::uint64_t max_memory = std::uint64_t{512} << 20;
+
+// Decides every row of the table whose files match `filter`; specs beyond the limits below are
+// listed, not failed, and the count of decided specs must reach `min_decided`.
+void check_corpus(bool (*filter)(const std::string&), std::size_t min_decided) {
+    const fs::path root = fs::path(GR1X_SHARED_DIR) / "corpus" / "slugs";
+    if (!fs::exists(root / "EXPECTED.md")) {
+        WARN("skipped: " << root << " is not available");
+        return;
+    }
+    std::size_t decided = 0;
+    std::string undecided;
+    for (const expected_row& row : read_expected(root / "EXPECTED.md")) {
+        if (!filter(row.file)) continue;
+        for (const auto& [path, format] : inputs_of(root, row.file)) {
+            parse_result parsed = parse_file(path.string(), format);
+            INFO(path << (parsed.errors.empty() ? "" : ": " + to_string(parsed.errors.front())));
+            REQUIRE(parsed.spec);
+            try {
+                const game g = compile(*parsed.spec, {.max_states = max_states, .max_memory_bytes = max_memory});
+                for (const auto& [mode, verdict] : {std::pair{init_mode::ae, row.ae}, std::pair{init_mode::all, row.all}}) {
+                    if (verdict != "yes" && verdict != "no") continue;
+                    INFO("init " << init_mode_name(mode));
+                    CHECK(solve(g, {.init = mode}).realizable == (verdict == "yes"));
+                    ++decided;
+                }
+            } catch (const limit_error& e) {
+                undecided += "\n  " + path.string() + ": " + e.what();
+            }
+        }
+    }
+    if (!undecided.empty()) WARN("beyond this test's limits (" << max_states << " states, " << (max_memory >> 20) << " MiB):" << undecided);
+    CHECK(decided >= min_decided);
+}
+
+bool hand_written(const std::string& file) { return file.rfind("examples/", 0) == 0; }
+bool generated(const std::string& file) { return file.rfind("generated/", 0) == 0; }
+
+}  // namespace
+
+TEST_CASE("slugs corpus: hand-written examples get slugs' verdicts", "[corpus]") {
+    check_corpus(hand_written, 50);
+}
+
+TEST_CASE("slugs corpus: generated benchmark families get slugs' verdicts", "[corpus][generated]") {
+    check_corpus(generated, 20);
+}

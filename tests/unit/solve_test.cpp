@@ -1,0 +1,157 @@
+#include "support/game_helpers.hpp"
+
+#include <gr1x/solve.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <string>
+#include <vector>
+
+using namespace gr1x;
+
+namespace {
+
+// A hand-made game: per state, per choice, the replies as (target, env goals, sys goals),
+// where goal strings hold one character per goal ('1' = the step satisfies it).
+struct reply {
+    node_id target;
+    std::string env = "1";
+    std::string sys = "1";
+};
+using choice = std::vector<reply>;
+
+game make_game(const std::vector<std::vector<choice>>& states, std::vector<std::vector<node_id>> init_groups,
+               std::size_t env_goals = 1, std::size_t sys_goals = 1) {
+    game_parts p;
+    p.choice_begin = {0};
+    p.reply_begin = {0};
+    std::vector<std::string> env_bits, sys_bits;
+    for (const auto& choices : states) {
+        p.packed_states.push_back(0);
+        p.choice_begin.push_back(p.choice_begin.back() + static_cast<std::uint32_t>(choices.size()));
+        for (const choice& c : choices) {
+            p.reply_begin.push_back(p.reply_begin.back() + static_cast<std::uint32_t>(c.size()));
+            for (const reply& r : c) {
+                p.reply_target.push_back(r.target);
+                env_bits.push_back(r.env);
+                sys_bits.push_back(r.sys);
+            }
+        }
+    }
+    auto goals = [&](std::size_t count, const std::vector<std::string>& bits) {
+        std::vector<bit_set> out(count, bit_set(bits.size()));
+        for (std::size_t e = 0; e < bits.size(); ++e)
+            for (std::size_t j = 0; j < count; ++j)
+                if (bits[e].at(j) == '1') out[j].insert(e);
+        return out;
+    };
+    p.env_goals = goals(env_goals, env_bits);
+    p.sys_goals = goals(sys_goals, sys_bits);
+    for (const auto& group : init_groups) {
+        p.initial.states.insert(p.initial.states.end(), group.begin(), group.end());
+        p.initial.group_begin.push_back(static_cast<std::uint32_t>(p.initial.states.size()));
+    }
+    return game(std::move(p));
+}
+
+std::vector<bool> members(const bit_set& s) {
+    std::vector<bool> v(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) v[i] = s.contains(i);
+    return v;
+}
+
+solve_result solve_all(const game& g, init_mode mode = init_mode::ae) {
+    return solve(g, {.init = mode, .threads = 1, .stop_early = false});
+}
+
+}  // namespace
+
+TEST_CASE("deadlocks: the environment's is a win, the system's a loss", "[solve]") {
+    // s0: env deadlocked. s1: its only move leaves the system without reply. s2: can go to s0 or s1.
+    const game g = make_game({{}, {{}}, {{{0, "1", "0"}}, {{1, "1", "0"}}}}, {{0}, {1}, {2}});
+    const solve_result r = solve_all(g);
+    CHECK(members(r.winning) == std::vector<bool>{true, false, false});
+    CHECK(members(r.safe) == std::vector<bool>{true, false, false});
+    CHECK_FALSE(r.realizable);
+    CHECK(r.complete);
+}
+
+TEST_CASE("a guarantee that is never met loses unless the assumption also fails", "[solve]") {
+    const game loop_without_goal = make_game({{{{0, "1", "0"}}}}, {{0}});
+    CHECK_FALSE(solve_all(loop_without_goal).realizable);
+    const game loop_with_goal = make_game({{{{0, "1", "1"}}}}, {{0}});
+    CHECK(solve_all(loop_with_goal).realizable);
+    const game assumption_fails = make_game({{{{0, "0", "0"}}}}, {{0}});
+    CHECK(solve_all(assumption_fails).realizable);
+}
+
+TEST_CASE("the system picks replies, the environment picks moves", "[solve]") {
+    // s0 -(move)-> choice with replies to s1 (goal loop) or s2 (no goal); s2 self-loop without goal.
+    const game sys_chooses = make_game({{{{1, "1", "0"}, {2, "1", "0"}}}, {{{1, "1", "1"}}}, {{{2, "1", "0"}}}}, {{0}});
+    CHECK(solve_all(sys_chooses).realizable);
+    // The same targets as two environment moves: the environment goes to s2.
+    const game env_chooses = make_game({{{{1, "1", "0"}}, {{2, "1", "0"}}}, {{{1, "1", "1"}}}, {{{2, "1", "0"}}}}, {{0}});
+    CHECK_FALSE(solve_all(env_chooses).realizable);
+}
+
+TEST_CASE("ae needs one winning output per input; all needs every initial state", "[solve]") {
+    // s0 wins (goal loop), s1 loses (no goal); both are initial for the same input.
+    const game g = make_game({{{{0, "1", "1"}}}, {{{1, "1", "0"}}}}, {{0, 1}});
+    CHECK(solve_all(g, init_mode::ae).realizable);
+    CHECK_FALSE(solve_all(g, init_mode::all).realizable);
+    // An allowed initial input with no allowed initial output loses under ae only.
+    const game no_output = make_game({{{{0, "1", "1"}}}}, {{0}, {}});
+    CHECK_FALSE(solve_all(no_output, init_mode::ae).realizable);
+    CHECK(solve_all(no_output, init_mode::all).realizable);
+    // No initial input at all: vacuously realizable.
+    CHECK(solve_all(make_game({{{{0, "1", "0"}}}}, {})).realizable);
+}
+
+TEST_CASE("generalized goals must all recur; the environment may block by waiting", "[solve]") {
+    // Two guarantees met on different replies of the same choice: the system alternates.
+    const game alternate = make_game({{{{0, "1", "10"}, {0, "1", "01"}}}}, {{0}}, 1, 2);
+    CHECK(solve_all(alternate).realizable);
+    // The environment may stay in s0 (no goals) forever, unless its assumption (met only
+    // when moving to s1) forces it to leave.
+    const std::vector<std::vector<choice>> waiting = {{{{0, "0", "0"}}, {{1, "1", "0"}}}, {{{0, "1", "1"}}}};
+    CHECK(solve_all(make_game(waiting, {{0}})).realizable);
+    std::vector<std::vector<choice>> no_assumption = waiting;
+    no_assumption[0][0][0].env = "1";
+    CHECK_FALSE(solve_all(make_game(no_assumption, {{0}})).realizable);
+}
+
+TEST_CASE("early stopping keeps the verdict and says the region is partial", "[solve]") {
+    const game g = make_game({{{{0, "1", "0"}}}, {{{1, "1", "1"}}}}, {{0}});
+    const solve_result early = solve(g, {.init = init_mode::ae, .threads = 1, .stop_early = true});
+    CHECK_FALSE(early.realizable);
+    const solve_result full = solve_all(g);
+    CHECK_FALSE(full.realizable);
+    CHECK(full.complete);
+    CHECK(members(full.winning) == std::vector<bool>{false, true});
+}
+
+TEST_CASE("ranks count the rounds needed to reach each goal", "[solve]") {
+    // A chain s2 -> s1 -> s0, goal only on s0's self-loop.
+    const game g = make_game({{{{0, "1", "1"}}}, {{{0, "1", "0"}}}, {{{1, "1", "0"}}}}, {{2}});
+    for (unsigned threads : {1U, 0U}) {
+        const solve_result r = solve(g, {.init = init_mode::ae, .threads = threads, .stop_early = false});
+        REQUIRE(r.realizable);
+        REQUIRE(r.ranks.size() == 1);
+        CHECK(r.ranks[0].rank == std::vector<std::uint32_t>{0, 1, 2});
+    }
+    // With real assumptions a round also admits states that reach the goal through steps that
+    // miss an assumption: s1 -> s0 misses assumption 0, so s1 is in round 0 via assumption 0;
+    // s2 -> s1 meets assumption 0 and misses 1, where s1 is not winning, so s2 needs round 1.
+    const game h = make_game({{{{0, "10", "1"}}}, {{{0, "01", "0"}}}, {{{1, "10", "0"}}}}, {{2}}, 2, 1);
+    const solve_result r = solve_all(h);
+    REQUIRE(r.realizable);
+    CHECK(r.ranks[0].rank == std::vector<std::uint32_t>{0, 0, 1});
+    CHECK(r.ranks[0].assumption[1] == 0);
+}
+
+TEST_CASE("specs: the initial-state semantics differ where slugs says they do", "[solve]") {
+    // slugs' examples/semantics_diference: realizable under ae, not under all.
+    const game g = gr1x::test::compile_text("[INPUT]\na\n[OUTPUT]\nb\n[SYS_TRANS]\nb\n");
+    CHECK(solve_all(g, init_mode::ae).realizable);
+    CHECK_FALSE(solve_all(g, init_mode::all).realizable);
+}
