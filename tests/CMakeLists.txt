@@ -13,6 +13,7 @@ add_executable(gr1x_tests
   unit/parse_slugsin_test.cpp
   unit/parse_structuredslugs_test.cpp
   unit/program_test.cpp
+  unit/game_test.cpp
   unit/compile_test.cpp
   unit/solve_test.cpp
   unit/random_differential_test.cpp

@@ -28,6 +28,10 @@ struct compile_options {
     std::uint64_t max_memory_bytes = 0;
     /// Worker threads; 0 = all cores.
     unsigned threads = 0;
+    /// Leave out of the states the variables whose current value no formula reads (see
+    /// state_layout::stored), and merge the replies and moves that become equal. The verdict
+    /// and the winning status of every valuation are the same either way.
+    bool drop_unread_variables = true;
     /// Called now and then from the calling thread while the game is built.
     std::function<void(const compile_progress&)> progress;
 };

@@ -11,8 +11,9 @@
 /// reply). A step of the play is one reply edge, so the liveness goals, which are
 /// predicates over steps, are sets of reply edges.
 ///
-/// Storage is Boost's bidirectional compressed_sparse_row_graph with 32-bit indices;
-/// successor and predecessor lists are exposed as spans over its arrays.
+/// Storage is Boost's bidirectional compressed_sparse_row_graph with 32-bit indices, filled
+/// in place from the builder's arrays (12 bytes per edge at the peak, not 16 as through its
+/// edge-list constructor); successor and predecessor lists are exposed as spans over its arrays.
 
 #include <gr1x/spec.hpp>
 #include <gr1x/state_set.hpp>
@@ -40,9 +41,13 @@ struct state_layout {
     };
     std::vector<variable> variables;  ///< names, owners and domains, declaration order
     std::vector<field> fields;        ///< parallel to `variables`
-    std::uint32_t words = 1;          ///< 64-bit words per state
+    /// Parallel to `variables`: false for a variable whose current value no formula reads. Such
+    /// a variable cannot influence the rest of the play, so game states leave it out (its
+    /// packed bits are 0); the moves that set it are still enumerated.
+    std::vector<bool> stored;
+    std::uint32_t words = 1;  ///< 64-bit words per state
 
-    /// Lays the variables out in declaration order, never splitting one across words.
+    /// Lays the variables out in declaration order, never splitting one across words; all stored.
     explicit state_layout(std::vector<variable> vars = {});
 
     std::int64_t value(std::span<const std::uint64_t> packed, std::uint32_t var) const {
@@ -83,8 +88,8 @@ struct game_parts {
 
 class game {
 public:
-    using graph_type = boost::compressed_sparse_row_graph<boost::bidirectionalS, boost::no_property, void,
-                                                          boost::no_property, std::uint32_t, std::uint32_t>;
+    using graph_type = boost::compressed_sparse_row_graph<boost::bidirectionalS, void, void, boost::no_property,
+                                                          std::uint32_t, std::uint32_t>;
 
     game() = default;
     /// Takes the parts over and builds the graph storage; throws usage_error when they are
@@ -108,8 +113,9 @@ public:
     reply_id reply_edge(node_id c, std::uint32_t i) const {
         return graph_.m_forward.m_rowstart[c] + i - num_choices_;
     }
-    /// The state a choice node belongs to.
-    node_id owner(node_id c) const { return graph_.m_backward.m_column[graph_.m_backward.m_rowstart[c]]; }
+    /// The state a choice node belongs to. Every choice has exactly one in-edge and choices come
+    /// after the states, so their in-edges are the last entries of the backward arrays, in order.
+    node_id owner(node_id c) const { return graph_.m_backward.m_column[num_replies_ + c - num_states_]; }
 
     /// The choices with a reply into state t, and (aligned) the reply edge ids of those replies.
     std::span<const node_id> predecessors(node_id t) const;
@@ -132,6 +138,7 @@ public:
     std::size_t memory_bytes() const;
 
 private:
+    void build_graph(game_parts& p);
     std::span<const node_id> out(node_id n) const {
         const auto& f = graph_.m_forward;
         return std::span<const node_id>(f.m_column).subspan(f.m_rowstart[n], f.m_rowstart[n + 1] - f.m_rowstart[n]);

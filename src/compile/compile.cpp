@@ -17,6 +17,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <unordered_map>
 
 namespace gr1x {
 namespace {
@@ -55,7 +56,10 @@ struct compiled_spec {
     std::vector<goal_program> goals[2];  // [env, sys]
     std::vector<program> step_goal_programs;  // the goals that read the whole step: env's, then sys'
 
-    explicit compiled_spec(const spec& s) : layout(s.variables), n(static_cast<std::uint32_t>(s.variables.size())) {
+    std::vector<std::uint64_t> stored_mask;  // per state word: the bits of stored variables
+    bool drops_input = false;                // some input is not stored, so moves may coincide
+
+    compiled_spec(const spec& s, bool drop_unread) : layout(s.variables), n(static_cast<std::uint32_t>(s.variables.size())) {
         for (std::uint32_t v = 0; v < n; ++v) (s.variables[v].owner == player::env ? inputs : outputs).push_back(v);
         domains.resize(2 * std::size_t{n});
         for (std::uint32_t v = 0; v < n; ++v) domains[v] = domains[n + v] = {s.variables[v].low, s.variables[v].high};
@@ -64,11 +68,18 @@ struct compiled_spec {
             for (std::uint32_t v : vars) slots.push_back(v + (next ? n : 0));
             return slots;
         };
+        // Slots that some transition or liveness formula reads: what a state must remember.
+        std::vector<bool> read(2 * std::size_t{n}, false);
+        auto note_reads = [&](const program& p) {
+            for (slot_id slot : p.support) read[slot] = true;
+        };
         auto solver = [&](section sec, std::vector<slot_id> free, const std::vector<slot_id>& late) {
             std::vector<program> parts;
             for (const conjunct& c : s[sec])
                 for (expr_id part : detail::split_conjunction(s.exprs, c.formula))
                     parts.push_back(detail::compile_formula(s.exprs, part, n));
+            if (sec == section::env_trans || sec == section::sys_trans)
+                for (const program& p : parts) note_reads(p);
             return std::make_unique<section_solver>(std::move(parts), std::move(free), late, layout);
         };
         env_init = solver(section::env_init, slots_of(inputs, false), {});
@@ -80,9 +91,30 @@ struct compiled_spec {
         for (int p = 0; p < 2; ++p) {
             for (const conjunct& c : s[liveness[p]]) goals[p].push_back(classify(detail::compile_formula(s.exprs, c.formula, n), n));
             if (goals[p].empty()) goals[p].push_back(classify(program{{{.value = 1}}, {}}, n));  // slugs' default `1`
-            for (std::uint32_t g = 0; g < goals[p].size(); ++g)
+            for (std::uint32_t g = 0; g < goals[p].size(); ++g) {
+                note_reads(goals[p][g].code);
                 if (goals[p][g].kind == goal_program::reads::step) step_goal_programs.push_back(goals[p][g].code);
+            }
         }
+        // A goal reading a next value is evaluated on the target state, so that variable stays too.
+        stored_mask.assign(layout.words, 0);
+        for (std::uint32_t v = 0; v < n; ++v) {
+            const bool keep = !drop_unread || read[v] || goals_read_next(v);
+            layout.stored[v] = keep;
+            if (!keep && s.variables[v].owner == player::env) drops_input = true;
+            const state_layout::field& f = layout.fields[v];
+            if (keep && f.width > 0) stored_mask[f.word] |= ((std::uint64_t{1} << f.width) - 1) << f.shift;
+        }
+    }
+
+    bool goals_read_next(std::uint32_t v) const {
+        for (const auto& list : goals)
+            for (const goal_program& g : list)
+                if (std::binary_search(g.code.support.begin(), g.code.support.end(), n + v)) return true;
+        return false;
+    }
+    bool drops_variables() const {
+        return std::find(layout.stored.begin(), layout.stored.end(), false) != layout.stored.end();
     }
 
     // Sets slots [offset, offset + n) to the values of the packed state.
@@ -141,7 +173,7 @@ public:
                 c_.sys_trans->solve(*sys_ws_, slots_, replies_);
                 e.reply_counts.push_back(static_cast<std::uint32_t>(replies_.size() / w));
                 for (std::size_t r = 0; r < replies_.size(); r += w) {
-                    for (std::uint32_t i = 0; i < w; ++i) e.targets.push_back(x[i] | replies_[r + i]);
+                    for (std::uint32_t i = 0; i < w; ++i) e.targets.push_back((x[i] | replies_[r + i]) & c_.stored_mask[i]);
                     if (!choice_goals_.empty()) record_step_goals(e, std::span(replies_.data() + r, w));
                 }
                 c_.forget(slots_, c_.n, c_.inputs);
@@ -183,7 +215,7 @@ std::uint64_t physical_memory() {
 class builder {
 public:
     builder(const spec& s, const compile_options& o)
-        : c_(s), options_(o), table_(c_.layout.words), experts_([this] { return expander(c_); }) {
+        : c_(s, o.drop_unread_variables), options_(o), table_(c_.layout.words), experts_([this] { return expander(c_); }) {
         memory_limit_ = o.max_memory_bytes ? o.max_memory_bytes : physical_memory() / 4 * 3;
         parts_.layout = c_.layout;
         parts_.choice_begin = {0};
@@ -222,7 +254,7 @@ private:
             c_.sys_init->prepare(*sys_ws, slots);
             c_.sys_init->solve(*sys_ws, slots, outputs);
             for (std::size_t o = 0; o < outputs.size(); o += w) {
-                for (std::uint32_t k = 0; k < w; ++k) state[k] = x[k] | outputs[o + k];
+                for (std::uint32_t k = 0; k < w; ++k) state[k] = (x[k] | outputs[o + k]) & c_.stored_mask[k];
                 parts_.initial.states.push_back(insert(state));
             }
             parts_.initial.group_begin.push_back(static_cast<std::uint32_t>(parts_.initial.states.size()));
@@ -281,24 +313,58 @@ private:
 
     void merge(const expansion& e) {
         const std::uint32_t w = c_.layout.words;
+        const bool dedupe = c_.drops_variables();
         std::size_t choice = 0, reply = 0, bit = 0;
         const std::size_t nbits = step_bits_.size();
         for (std::uint32_t k = 0; k < e.state_count; ++k) {
-            const std::uint32_t choices = e.choice_counts[k];
-            parts_.choice_begin.push_back(parts_.choice_begin.back() + choices);
-            for (std::uint32_t ch = 0; ch < choices; ++ch, ++choice) {
+            const std::uint32_t first_choice = static_cast<std::uint32_t>(parts_.reply_begin.size() - 1);
+            for (std::uint32_t ch = 0; ch < e.choice_counts[k]; ++ch, ++choice) {
                 const std::uint32_t replies = e.reply_counts[choice];
                 check_edge_capacity(replies);
-                parts_.reply_begin.push_back(parts_.reply_begin.back() + replies);
-                for (std::uint32_t r = 0; r < replies; ++r, ++reply) {
-                    parts_.reply_target.push_back(insert(std::span(e.targets.data() + reply * w, w)));
-                    for (std::size_t g = 0; g < nbits; ++g) step_bits_[g].push_back(e.step_goal_bits[bit++]);
+                const std::size_t begin = parts_.reply_target.size();
+                ++serial_;
+                for (std::uint32_t r = 0; r < replies; ++r, ++reply, bit += nbits) {
+                    const node_id t = insert(std::span(e.targets.data() + reply * w, w));
+                    // Without the dropped variables, different replies can reach the same state.
+                    if (dedupe) {
+                        if (last_serial_.size() <= t) last_serial_.resize(std::max<std::size_t>(t + 1, 2 * last_serial_.size()), 0);
+                        if (last_serial_[t] == serial_) continue;
+                        last_serial_[t] = serial_;
+                    }
+                    parts_.reply_target.push_back(t);
+                    for (std::size_t g = 0; g < nbits; ++g) step_bits_[g].push_back(e.step_goal_bits[bit + g]);
                 }
+                if (c_.drops_input && same_as_earlier_choice(first_choice, begin)) {
+                    parts_.reply_target.resize(begin);
+                    for (auto& bits : step_bits_) bits.resize(begin);
+                    continue;
+                }
+                parts_.reply_begin.push_back(static_cast<std::uint32_t>(parts_.reply_target.size()));
             }
+            parts_.choice_begin.push_back(static_cast<std::uint32_t>(parts_.reply_begin.size() - 1));
             ++expanded_;
         }
         check_memory();
         report_progress(false);
+    }
+
+    // Whether the replies just added from `begin` on reach the same states as an earlier choice
+    // of the state being merged: then the two moves are interchangeable. Choices are told apart
+    // by a hash of their sorted targets, checked exactly on a match.
+    bool same_as_earlier_choice(std::uint32_t first_choice, std::size_t begin) {
+        if (first_choice + 1 == parts_.reply_begin.size()) choice_by_hash_.clear();
+        auto sorted_targets = [&](std::size_t from, std::size_t to, std::vector<node_id>& out) {
+            out.assign(parts_.reply_target.begin() + static_cast<std::ptrdiff_t>(from),
+                       parts_.reply_target.begin() + static_cast<std::ptrdiff_t>(to));
+            std::sort(out.begin(), out.end());
+        };
+        sorted_targets(begin, parts_.reply_target.size(), sorted_);
+        std::uint64_t h = sorted_.size();
+        for (node_id t : sorted_) h = (h ^ t) * 0x100000001b3ULL + 0x9e3779b97f4a7c15ULL;
+        auto [it, fresh] = choice_by_hash_.try_emplace(h, static_cast<std::uint32_t>(parts_.reply_begin.size() - 1));
+        if (fresh) return false;
+        sorted_targets(parts_.reply_begin[it->second], parts_.reply_begin[it->second + 1], other_);
+        return other_ == sorted_;
     }
 
     void check_edge_capacity(std::uint64_t replies) const {
@@ -398,6 +464,10 @@ private:
     std::vector<std::vector<bool>> step_bits_;
     std::vector<std::uint64_t> frontier_;
     std::vector<expansion> ring_;
+    std::uint32_t serial_ = 0;               // numbers the choices, for reply deduplication
+    std::vector<std::uint32_t> last_serial_;  // per state: the last choice that reached it
+    std::vector<node_id> sorted_, other_;     // scratch of same_as_earlier_choice
+    std::unordered_map<std::uint64_t, std::uint32_t> choice_by_hash_;  // of the state being merged
     std::uint64_t expanded_ = 0;
     std::uint64_t memory_limit_ = 0;
     std::chrono::steady_clock::time_point last_progress_ = std::chrono::steady_clock::now();

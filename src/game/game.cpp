@@ -2,63 +2,10 @@
 #include <gr1x/game.hpp>
 
 #include <bit>
-#include <iterator>
 #include <utility>
 
 namespace gr1x {
 namespace {
-
-// Walks all edges in CSR order without materializing them: first every state -> choice
-// edge (the k-th goes to choice k, since choices are numbered state by state), then every
-// choice -> target edge.
-class edge_walker {
-public:
-    using iterator_category = std::forward_iterator_tag;
-    using value_type = std::pair<std::uint32_t, std::uint32_t>;
-    using difference_type = std::ptrdiff_t;
-    using pointer = const value_type*;
-    using reference = value_type;
-
-    edge_walker() = default;
-    edge_walker(const game_parts* p, std::uint32_t edge) : p_(p), edge_(edge) { settle(); }
-
-    value_type operator*() const {
-        const std::uint32_t states = static_cast<std::uint32_t>(p_->choice_begin.size() - 1);
-        const std::uint32_t choices = static_cast<std::uint32_t>(p_->reply_begin.size() - 1);
-        if (edge_ < choices) return {source_, states + edge_};
-        return {states + source_, p_->reply_target[edge_ - choices]};
-    }
-    edge_walker& operator++() {
-        ++edge_;
-        settle();
-        return *this;
-    }
-    edge_walker operator++(int) {
-        edge_walker old = *this;
-        ++*this;
-        return old;
-    }
-    friend bool operator==(const edge_walker& a, const edge_walker& b) { return a.edge_ == b.edge_; }
-
-private:
-    // Moves source_ to the node whose out-edge range holds edge_.
-    void settle() {
-        const std::uint32_t choices = static_cast<std::uint32_t>(p_->reply_begin.size() - 1);
-        if (edge_ < choices) {
-            if (edge_ == 0) source_ = 0;
-            while (p_->choice_begin[source_ + 1] <= edge_) ++source_;
-        } else {
-            if (edge_ == choices) source_ = 0;
-            const std::uint32_t reply = edge_ - choices;
-            if (reply < p_->reply_target.size())
-                while (p_->reply_begin[source_ + 1] <= reply) ++source_;
-        }
-    }
-
-    const game_parts* p_ = nullptr;
-    std::uint32_t edge_ = 0;
-    std::uint32_t source_ = 0;
-};
 
 void require(bool ok, const char* what) {
     if (!ok) throw usage_error(std::string("inconsistent game parts: ") + what);
@@ -85,6 +32,7 @@ state_layout::state_layout(std::vector<variable> vars) : variables(std::move(var
         fields.push_back({word, used, width, v.low});
         used += width;
     }
+    stored.assign(variables.size(), true);
     words = word + 1;
 }
 
@@ -111,8 +59,37 @@ game::game(game_parts&& p) : layout_(std::move(p.layout)) {
     initial_ = std::move(p.initial);
     env_goals_ = std::move(p.env_goals);
     sys_goals_ = std::move(p.sys_goals);
-    const auto edges = static_cast<std::uint32_t>(choices + replies);
-    graph_ = graph_type(boost::edges_are_unsorted_multi_pass, edge_walker(&p, 0), edge_walker(&p, edges), num_nodes());
+    build_graph(p);
+}
+
+// The parts are already in CSR order: state s's out-edges go to its choices (the k-th state ->
+// choice edge goes to choice k), then each choice's to its targets. The backward arrays list,
+// per node, the sources and forward edge ids of its in-edges in forward order, as Boost's own
+// constructor does.
+void game::build_graph(game_parts& p) {
+    const std::uint32_t nodes = num_nodes();
+    auto& f = graph_.m_forward;
+    f.m_rowstart.resize(std::size_t{nodes} + 1);
+    for (std::uint32_t s = 0; s <= num_states_; ++s) f.m_rowstart[s] = p.choice_begin[s];
+    for (std::uint32_t c = 1; c <= num_choices_; ++c) f.m_rowstart[num_states_ + c] = num_choices_ + p.reply_begin[c];
+    f.m_column.resize(std::size_t{num_choices_} + num_replies_);
+    for (std::uint32_t c = 0; c < num_choices_; ++c) f.m_column[c] = num_states_ + c;
+    std::copy(p.reply_target.begin(), p.reply_target.end(), f.m_column.begin() + num_choices_);
+    p.reply_target = {};
+
+    auto& b = graph_.m_backward;
+    b.m_rowstart.assign(std::size_t{nodes} + 1, 0);
+    for (node_id t : f.m_column) ++b.m_rowstart[t + 1];
+    for (std::uint32_t n = 0; n < nodes; ++n) b.m_rowstart[n + 1] += b.m_rowstart[n];
+    b.m_column.resize(f.m_column.size());
+    b.m_edge_properties.resize(f.m_column.size());
+    std::vector<std::uint32_t> next(b.m_rowstart.begin(), b.m_rowstart.end() - 1);
+    for (node_id source = 0; source < nodes; ++source)
+        for (std::uint32_t e = f.m_rowstart[source]; e < f.m_rowstart[source + 1]; ++e) {
+            const std::uint32_t at = next[f.m_column[e]]++;
+            b.m_column[at] = source;
+            b.m_edge_properties[at] = e;
+        }
 }
 
 std::span<const node_id> game::predecessors(node_id t) const {

@@ -8,6 +8,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <bit>
 
 namespace gr1x::detail {
 namespace {
@@ -64,6 +65,31 @@ void sweep_levels(const game& g, sweep_scratch& scratch, sweep_stats& stats, Vis
     stats.edge_visits += visits;
 }
 
+// Calls visit(s, seeds) for every member s of `members`, in parallel over word-aligned ranges
+// when the set is large (so that writes to per-state bitsets by different tasks never share a
+// word); collects the seeds each call appends into scratch.frontier. visit returns the number of
+// edges it looked at.
+template <class Visit>
+void for_each_in_parallel(const bit_set& members, sweep_scratch& scratch, sweep_stats& stats, Visit&& visit) {
+    scratch.frontier.clear();
+    const std::size_t words = members.words().size();
+    auto run = [&](std::size_t from, std::size_t to, std::vector<node_id>& seeds) {
+        std::uint64_t visits = 0;
+        for (std::size_t k = from; k < to; ++k)
+            for (std::uint64_t w = members.words()[k]; w != 0; w &= w - 1)
+                visits += visit(static_cast<node_id>(k * 64 + static_cast<std::size_t>(std::countr_zero(w))), seeds);
+        stats.edge_visits += visits;
+    };
+    if (words * 64 < 4 * parallel_level || tbb::this_task_arena::max_concurrency() == 1) {
+        run(0, words, scratch.frontier);
+        return;
+    }
+    tbb::enumerable_thread_specific<std::vector<node_id>> found;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, words, 256),
+                      [&](const auto& r) { run(r.begin(), r.end(), found.local()); });
+    for (const std::vector<node_id>& part : found) scratch.frontier.insert(scratch.frontier.end(), part.begin(), part.end());
+}
+
 }  // namespace
 
 scratch_pool::lease scratch_pool::acquire() {
@@ -112,27 +138,27 @@ bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& z, co
                         const bit_set& assumption, sweep_scratch& scratch, sweep_stats& stats) {
     const node_id first_choice = g.num_states();
     bit_set trap(g.num_states());
-    scratch.frontier.clear();
-    std::uint64_t visits = 0;
     // A choice with a good reply never lets the environment win; the others count the replies
     // that keep the play in Z without satisfying the assumption.
-    open.for_each([&](std::size_t s) {
-        for (node_id c : g.choices(static_cast<node_id>(s))) {
+    for_each_in_parallel(open, scratch, stats, [&](node_id s, std::vector<node_id>& seeds) {
+        std::uint64_t visits = 0;
+        for (node_id c : g.choices(s)) {
             if (good_choice.contains(c - first_choice)) continue;
             const auto targets = g.replies(c);
+            const reply_id first = g.reply_edge(c, 0);
             visits += targets.size();
             std::uint32_t staying = 0;
             for (std::uint32_t k = 0; k < targets.size(); ++k)
-                staying += !assumption.contains(g.reply_edge(c, k)) && z.contains(targets[k]);
+                staying += !assumption.contains(first + k) && z.contains(targets[k]);
             scratch.counter[c - first_choice] = staying;
             if (staying == 0) {
-                trap.insert(s);
-                scratch.frontier.push_back(static_cast<node_id>(s));
+                trap.insert(s);  // each task owns whole words of `trap`
+                seeds.push_back(s);
                 break;
             }
         }
+        return visits;
     });
-    stats.edge_visits += visits;
     sweep_levels(g, scratch, stats, [&](auto policy, node_id t, std::uint32_t, std::vector<node_id>& out) {
         using P = decltype(policy);
         const auto choices = g.predecessors(t);
@@ -140,9 +166,11 @@ bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& z, co
         for (std::size_t k = 0; k < choices.size(); ++k) {
             const node_id c = choices[k];
             if (good_choice.contains(c - first_choice) || assumption.contains(g.as_reply(edges[k]))) continue;
+            // Only the counters of choices of open states mean anything; the others may be
+            // decremented freely since the owner is checked before anything is claimed.
+            if (!P::decrement_to_zero(scratch.counter[c - first_choice])) continue;
             const node_id s = g.owner(c);
-            if (!open.contains(s) || P::contains(trap, s)) continue;
-            if (P::decrement_to_zero(scratch.counter[c - first_choice]) && P::claim(trap, s)) out.push_back(s);
+            if (open.contains(s) && P::claim(trap, s)) out.push_back(s);
         }
     });
     return trap;

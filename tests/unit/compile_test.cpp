@@ -2,6 +2,7 @@
 
 #include <gr1x/compile.hpp>
 #include <gr1x/error.hpp>
+#include <gr1x/solve.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -15,8 +16,16 @@ using gr1x::test::compile_text;
 using gr1x::test::state_with;
 using gr1x::test::values_of;
 
+namespace {
+compile_options every_variable() {
+    compile_options o;
+    o.drop_unread_variables = false;
+    return o;
+}
+}  // namespace
+
 TEST_CASE("an unconstrained game has every valuation, move and reply", "[compile]") {
-    const game g = compile_text("[INPUT]\na\n[OUTPUT]\nb\n");
+    const game g = compile_text("[INPUT]\na\n[OUTPUT]\nb\n", input_format::structuredslugs, every_variable());
     CHECK(g.num_states() == 4);
     CHECK(g.num_choices() == 8);
     CHECK(g.num_replies() == 16);
@@ -40,7 +49,8 @@ b
 !b
 [SYS_TRANS]
 b' <-> a'
-)");
+)",
+                                input_format::structuredslugs, every_variable());
     REQUIRE(g.num_states() == 2);
     CHECK(values_of(g, 0) == std::vector<std::int64_t>{0, 0});
     CHECK(values_of(g, 1) == std::vector<std::int64_t>{1, 1});
@@ -188,4 +198,47 @@ TEST_CASE("the game does not depend on the number of threads", "[compile]") {
         REQUIRE(std::equal(sa.begin(), sa.end(), sb.begin(), sb.end()));
     }
     for (node_id n = 0; n < a.num_states(); ++n) CHECK(values_of(a, n) == values_of(b, n));
+}
+
+TEST_CASE("variables whose current value no formula reads are left out of the states", "[compile]") {
+    // `noise` (an input) and `log` (an output) are only ever set; `door` and `go` are read.
+    const std::string text = R"([INPUT]
+door
+noise
+[OUTPUT]
+go
+log
+[SYS_TRANS]
+go' -> door'
+log' -> noise'
+[ENV_LIVENESS]
+door
+[SYS_LIVENESS]
+go
+)";
+    const game full = compile_text(text, input_format::structuredslugs, every_variable());
+    const game reduced = compile_text(text);
+    CHECK(full.num_states() == 16);
+    CHECK(reduced.layout().stored == std::vector<bool>{true, false, true, false});
+    CHECK(reduced.num_states() == 4);
+    // Each state: the moves door' x noise' reduce to two distinct ones (noise' only decides
+    // whether log' may be set, which is forgotten), each with distinct replies only.
+    for (node_id s = 0; s < reduced.num_states(); ++s) {
+        CHECK(reduced.choices(s).size() == 2);
+        for (node_id c : reduced.choices(s)) {
+            const auto r = reduced.replies(c);
+            CHECK(std::set<node_id>(r.begin(), r.end()).size() == r.size());
+        }
+    }
+    for (init_mode mode : {init_mode::ae, init_mode::all}) {
+        const solve_result a = solve(full, {.init = mode});
+        const solve_result b = solve(reduced, {.init = mode});
+        CHECK(a.realizable == b.realizable);
+        // A full state wins exactly when its reduced counterpart does.
+        for (node_id s = 0; s < full.num_states(); ++s) {
+            std::vector<std::int64_t> v = values_of(full, s);
+            v[1] = v[3] = 0;
+            CHECK(a.winning.contains(s) == b.winning.contains(state_with(reduced, v)));
+        }
+    }
 }

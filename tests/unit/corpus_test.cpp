@@ -76,7 +76,10 @@ void check_corpus(bool (*filter)(const std::string&), std::size_t min_decided) {
             INFO(path << (parsed.errors.empty() ? "" : ": " + to_string(parsed.errors.front())));
             REQUIRE(parsed.spec);
             try {
-                const game g = compile(*parsed.spec, {.max_states = max_states, .max_memory_bytes = max_memory});
+                compile_options limits;
+                limits.max_states = max_states;
+                limits.max_memory_bytes = max_memory;
+                const game g = compile(*parsed.spec, limits);
                 for (const auto& [mode, verdict] : {std::pair{init_mode::ae, row.ae}, std::pair{init_mode::all, row.all}}) {
                     if (verdict != "yes" && verdict != "no") continue;
                     INFO("init " << init_mode_name(mode));

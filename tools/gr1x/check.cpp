@@ -30,6 +30,10 @@ int run_check(const check_options& o) {
         j["format"] = format_name(loaded.format);
         j["inputs"] = loaded.spec.names_of(player::env);
         j["outputs"] = loaded.spec.names_of(player::sys);
+        nlohmann::ordered_json dropped = nlohmann::ordered_json::array();
+        for (std::size_t v = 0; v < g.layout().variables.size(); ++v)
+            if (!g.layout().stored[v]) dropped.push_back(g.layout().variables[v].name);
+        j["unread_variables"] = dropped;
         j["states"] = g.num_states();
         j["env_nodes"] = g.num_choices();
         j["edges"] = g.num_edges();

@@ -28,6 +28,9 @@ void common_options::add_to(CLI::App& command) {
     command.add_option("--max-memory", max_memory_mib,
                        "stop with exit code 3 when the game would need more MiB than this; 0 = 3/4 of the RAM")
         ->default_val(0);
+    command.add_flag("--all-variables", all_variables,
+                     "keep in the game states also the variables whose current value no formula reads "
+                     "(a larger game, the same verdict)");
     command.add_flag("--json", json, "print the result as one JSON object");
     command.add_option("-o,--output", output, "write the result to this file (atomically) instead of stdout");
     command.add_flag("-q,--quiet", quiet, "print only the verdict line, no progress");
@@ -94,6 +97,7 @@ game build_game(const loaded_spec& s, const common_options& o, double& seconds) 
         .max_states = o.max_states,
         .max_memory_bytes = o.max_memory_mib << 20,
         .threads = o.threads,
+        .drop_unread_variables = !o.all_variables,
         .progress =
             [&](const compile_progress& p) {
                 line.show(fmt::format("building the game: {} states ({} expanded), {} edges", p.states, p.expanded,

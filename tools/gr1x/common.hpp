@@ -41,6 +41,7 @@ struct common_options {
     bool json = false;
     std::string output;
     bool quiet = false;
+    bool all_variables = false;
 
     void add_to(CLI::App& command);
     gr1x::init_mode init_mode(input_format format) const;
