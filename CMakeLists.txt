@@ -19,7 +19,10 @@ include(CMakePackageConfigHelpers)
 
 # Warnings and sanitizers apply to everything built here, never to consumers.
 add_library(gr1x_build_flags INTERFACE)
+# GCC 12 warns about members left to their defaults in designated initializers, which is the
+# point of them here; later GCCs no longer do.
 target_compile_options(gr1x_build_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+                                                  -Wno-missing-field-initializers
                                                   $<$<BOOL:${GR1X_WARNINGS_AS_ERRORS}>:-Werror>)
 if(GR1X_SANITIZE)
   target_compile_options(gr1x_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
@@ -28,6 +31,7 @@ if(GR1X_SANITIZE)
 endif()
 
 add_library(gr1x_lib
+  src/core/arena.cpp
   src/spec/expr.cpp
   src/spec/spec.cpp
   src/parse/parse.cpp

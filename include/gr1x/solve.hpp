@@ -14,6 +14,7 @@
 #include <gr1x/state_set.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string_view>
 #include <vector>
@@ -27,12 +28,21 @@ enum class init_mode {
 };
 std::string_view init_mode_name(init_mode m);
 
+struct solve_progress {
+    std::uint32_t outer_iterations = 0;  ///< finished so far
+    std::uint64_t candidates = 0;        ///< states still possibly winning (Z shrinks)
+};
+
 struct solve_options {
     init_mode init = init_mode::ae;
     unsigned threads = 0;  ///< 0 = all cores
     /// Stop as soon as the initial condition is lost (Z only shrinks, so the verdict is
     /// then known); the winning region is left as an over-approximation.
     bool stop_early = true;
+    /// Keep the per-goal ranks strategy extraction needs (8 bytes per state and system goal).
+    bool record_ranks = true;
+    /// Called on the calling thread after each outer iteration.
+    std::function<void(const solve_progress&)> progress;
 };
 
 inline constexpr std::uint32_t no_rank = std::numeric_limits<std::uint32_t>::max();
@@ -54,7 +64,7 @@ struct solve_result {
     bool complete = false;
     bit_set winning;  ///< states from which the system wins (exact when complete)
     bit_set safe;     ///< states from which the system can avoid deadlock forever
-    std::vector<goal_ranks> ranks;  ///< per system goal; filled when complete and realizable
+    std::vector<goal_ranks> ranks;  ///< per system goal; filled when complete, realizable and asked for
 
     std::uint32_t outer_iterations = 0;
     std::uint64_t edge_visits = 0;  ///< edges inspected by all attractor sweeps

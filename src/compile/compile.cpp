@@ -1,15 +1,15 @@
+#include "compile/chunked_vector.hpp"
 #include "compile/enumerator.hpp"
 #include "compile/program.hpp"
 #include "compile/state_table.hpp"
+#include "core/arena.hpp"
 
 #include <gr1x/compile.hpp>
 #include <gr1x/error.hpp>
 
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_pipeline.h>
-#include <tbb/task_arena.h>
 
 #include <unistd.h>
 
@@ -267,7 +267,7 @@ private:
         if (options_.max_states != 0 && table_.size() > options_.max_states)
             throw limit_error("state limit reached: more than " + std::to_string(options_.max_states) +
                               " states (--max-states); " + std::to_string(expanded_) + " states expanded, " +
-                              std::to_string(parts_.reply_target.size() + parts_.reply_begin.size() - 1) + " edges built");
+                              std::to_string(reply_targets_.size() + parts_.reply_begin.size() - 1) + " edges built");
         return id;
     }
 
@@ -321,7 +321,7 @@ private:
             for (std::uint32_t ch = 0; ch < e.choice_counts[k]; ++ch, ++choice) {
                 const std::uint32_t replies = e.reply_counts[choice];
                 check_edge_capacity(replies);
-                const std::size_t begin = parts_.reply_target.size();
+                const std::size_t begin = reply_targets_.size();
                 ++serial_;
                 for (std::uint32_t r = 0; r < replies; ++r, ++reply, bit += nbits) {
                     const node_id t = insert(std::span(e.targets.data() + reply * w, w));
@@ -331,15 +331,15 @@ private:
                         if (last_serial_[t] == serial_) continue;
                         last_serial_[t] = serial_;
                     }
-                    parts_.reply_target.push_back(t);
+                    reply_targets_.push_back(t);
                     for (std::size_t g = 0; g < nbits; ++g) step_bits_[g].push_back(e.step_goal_bits[bit + g]);
                 }
                 if (c_.drops_input && same_as_earlier_choice(first_choice, begin)) {
-                    parts_.reply_target.resize(begin);
+                    reply_targets_.truncate(begin);
                     for (auto& bits : step_bits_) bits.resize(begin);
                     continue;
                 }
-                parts_.reply_begin.push_back(static_cast<std::uint32_t>(parts_.reply_target.size()));
+                parts_.reply_begin.push_back(static_cast<std::uint32_t>(reply_targets_.size()));
             }
             parts_.choice_begin.push_back(static_cast<std::uint32_t>(parts_.reply_begin.size() - 1));
             ++expanded_;
@@ -354,11 +354,11 @@ private:
     bool same_as_earlier_choice(std::uint32_t first_choice, std::size_t begin) {
         if (first_choice + 1 == parts_.reply_begin.size()) choice_by_hash_.clear();
         auto sorted_targets = [&](std::size_t from, std::size_t to, std::vector<node_id>& out) {
-            out.assign(parts_.reply_target.begin() + static_cast<std::ptrdiff_t>(from),
-                       parts_.reply_target.begin() + static_cast<std::ptrdiff_t>(to));
+            out.clear();
+            for (std::size_t r = from; r < to; ++r) out.push_back(reply_targets_[r]);
             std::sort(out.begin(), out.end());
         };
-        sorted_targets(begin, parts_.reply_target.size(), sorted_);
+        sorted_targets(begin, reply_targets_.size(), sorted_);
         std::uint64_t h = sorted_.size();
         for (node_id t : sorted_) h = (h ^ t) * 0x100000001b3ULL + 0x9e3779b97f4a7c15ULL;
         auto [it, fresh] = choice_by_hash_.try_emplace(h, static_cast<std::uint32_t>(parts_.reply_begin.size() - 1));
@@ -368,7 +368,7 @@ private:
     }
 
     void check_edge_capacity(std::uint64_t replies) const {
-        const std::uint64_t edges = parts_.reply_target.size() + parts_.reply_begin.size() + replies;
+        const std::uint64_t edges = reply_targets_.size() + parts_.reply_begin.size() + replies;
         if (edges + table_.size() >= (std::uint64_t{1} << 32) - 1)
             throw limit_error("edge limit reached: the game has more than 2^32 nodes and edges; " +
                               std::to_string(table_.size()) + " states built");
@@ -377,9 +377,10 @@ private:
     std::uint64_t estimated_bytes() const {
         const std::uint64_t states = table_.size();
         const std::uint64_t choices = parts_.reply_begin.size();
-        const std::uint64_t replies = parts_.reply_target.size();
-        // What the builder holds now plus the graph it is about to build (12 bytes per edge, 8 per node).
-        return table_.memory_bytes() + 4 * (states + choices + replies) + replies * step_bits_.size() / 8 +
+        const std::uint64_t replies = reply_targets_.size();
+        // The peak comes when the graph is built: its 12 bytes per edge and 8 per node, the
+        // builder's offset tables and the packed states; the index of states is gone by then.
+        return table_.memory_bytes() + 4 * (states + choices) + replies * step_bits_.size() / 8 +
                12 * (choices + replies) + 8 * (states + choices);
     }
 
@@ -395,16 +396,12 @@ private:
         const auto now = std::chrono::steady_clock::now();
         if (!force && now - last_progress_ < std::chrono::milliseconds(250)) return;
         last_progress_ = now;
-        options_.progress({table_.size(), expanded_, parts_.reply_target.size() + parts_.reply_begin.size() - 1});
+        options_.progress({table_.size(), expanded_, reply_targets_.size() + parts_.reply_begin.size() - 1});
     }
 
     game finish() {
-        const std::size_t replies = parts_.reply_target.size();
+        const std::size_t replies = reply_targets_.size();
         parts_.packed_states = table_.release_states();
-        // Owner state of every choice, to evaluate source-state goals per edge.
-        std::vector<node_id> owner(parts_.reply_begin.size() - 1);
-        for (node_id s = 0; s + 1 < parts_.choice_begin.size(); ++s)
-            std::fill(owner.begin() + parts_.choice_begin[s], owner.begin() + parts_.choice_begin[s + 1], s);
         const std::uint32_t states = static_cast<std::uint32_t>(parts_.choice_begin.size() - 1);
         std::size_t step_index = 0;
         for (int p = 0; p < 2; ++p) {
@@ -421,12 +418,17 @@ private:
                 const bool target = g.kind == goal_program::reads::target;
                 const bit_set holds = per_state(g.code, states, target ? c_.n : 0);
                 bit_set edges(replies);
-                for (std::size_t ch = 0; ch + 1 < parts_.reply_begin.size(); ++ch)
-                    for (std::uint32_t r = parts_.reply_begin[ch]; r < parts_.reply_begin[ch + 1]; ++r)
-                        if (holds.contains(target ? parts_.reply_target[r] : owner[ch])) edges.insert(r);
+                for (node_id s = 0; s < states; ++s) {
+                    const std::uint32_t first = parts_.reply_begin[parts_.choice_begin[s]];
+                    const std::uint32_t last = parts_.reply_begin[parts_.choice_begin[s + 1]];
+                    for (std::uint32_t r = first; r < last; ++r)
+                        if (holds.contains(target ? reply_targets_[r] : s)) edges.insert(r);
+                }
                 out.push_back(std::move(edges));
             }
         }
+        // The graph puts the choice edges in front of the replies: leave room for them.
+        reply_targets_.move_into(parts_.reply_target, parts_.reply_begin.size() - 1);
         return game(std::move(parts_));
     }
 
@@ -464,6 +466,7 @@ private:
     std::vector<std::vector<bool>> step_bits_;
     std::vector<std::uint64_t> frontier_;
     std::vector<expansion> ring_;
+    detail::chunked_vector<node_id> reply_targets_;  // per reply edge
     std::uint32_t serial_ = 0;               // numbers the choices, for reply deduplication
     std::vector<std::uint32_t> last_serial_;  // per state: the last choice that reached it
     std::vector<node_id> sorted_, other_;     // scratch of same_as_earlier_choice
@@ -476,9 +479,7 @@ private:
 }  // namespace
 
 game compile(const spec& s, const compile_options& options) {
-    const int threads = options.threads ? static_cast<int>(options.threads) : tbb::info::default_concurrency();
-    tbb::task_arena arena(threads);
-    return arena.execute([&] { return builder(s, options).build(); });
+    return detail::arena_for(options.threads).execute([&] { return builder(s, options).build(); });
 }
 
 }  // namespace gr1x

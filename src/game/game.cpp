@@ -72,10 +72,10 @@ void game::build_graph(game_parts& p) {
     f.m_rowstart.resize(std::size_t{nodes} + 1);
     for (std::uint32_t s = 0; s <= num_states_; ++s) f.m_rowstart[s] = p.choice_begin[s];
     for (std::uint32_t c = 1; c <= num_choices_; ++c) f.m_rowstart[num_states_ + c] = num_choices_ + p.reply_begin[c];
-    f.m_column.resize(std::size_t{num_choices_} + num_replies_);
+    // The replies' buffer becomes the column array (no copy when it has room for the choices).
+    f.m_column = std::move(p.reply_target);
+    f.m_column.insert(f.m_column.begin(), num_choices_, 0);
     for (std::uint32_t c = 0; c < num_choices_; ++c) f.m_column[c] = num_states_ + c;
-    std::copy(p.reply_target.begin(), p.reply_target.end(), f.m_column.begin() + num_choices_);
-    p.reply_target = {};
 
     auto& b = graph_.m_backward;
     b.m_rowstart.assign(std::size_t{nodes} + 1, 0);

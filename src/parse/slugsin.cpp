@@ -80,7 +80,11 @@ private:
             const std::size_t n = number(next_token(), "the size of the memory buffer after '$'");
             if (n == 0) throw line_error{t.column, "a '$' memory buffer needs at least one element"};
             buffers_.emplace_back();
-            for (std::size_t k = 0; k < n; ++k) buffers_.back().push_back(formula(depth + 1));
+            for (std::size_t k = 0; k < n; ++k) {
+                // Parse first: a nested '$' grows buffers_, which would leave a reference dangling.
+                const expr_id element = formula(depth + 1);
+                buffers_.back().push_back(element);
+            }
             expr_id result = buffers_.back().back();
             buffers_.pop_back();
             return result;

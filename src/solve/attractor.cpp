@@ -200,7 +200,7 @@ bit_set goal_attractor(const game& g, const bit_set& z, const bit_set& goal, std
         scratch.counter[s] = pending;
         if (pending == 0) {
             reached.insert(s);
-            rank[s] = 0;
+            if (!rank.empty()) rank[s] = 0;
             scratch.frontier.push_back(static_cast<node_id>(s));
         }
     });
@@ -211,7 +211,7 @@ bit_set goal_attractor(const game& g, const bit_set& z, const bit_set& goal, std
             const node_id s = g.owner(c);
             if (!z.contains(s) || P::contains(reached, s) || !P::claim(good_choice, c - first_choice)) continue;
             if (P::decrement_to_zero(scratch.counter[s]) && P::claim(reached, s)) {
-                rank[s] = level + 1;
+                if (!rank.empty()) rank[s] = level + 1;
                 out.push_back(s);
             }
         }

@@ -70,7 +70,8 @@ bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& z, co
                         const bit_set& assumption, sweep_scratch& scratch, sweep_stats& stats);
 
 /// The system attractor inside Z to the reply edges in `goal` that end in Z:
-/// μY. cpre((goal ∧ Z') ∨ Y'). rank[s] = the level at which s joined (no_rank outside).
+/// μY. cpre((goal ∧ Z') ∨ Y'). rank[s] = the level at which s joined (no_rank outside);
+/// an empty `rank` records nothing.
 /// This is the least fixpoint for one system goal when the only environment goal always holds.
 bit_set goal_attractor(const game& g, const bit_set& z, const bit_set& goal, std::vector<std::uint32_t>& rank,
                        sweep_scratch& scratch, sweep_stats& stats);

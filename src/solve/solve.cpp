@@ -1,10 +1,9 @@
+#include "core/arena.hpp"
 #include "solve/attractor.hpp"
 
 #include <gr1x/solve.hpp>
 
-#include <tbb/info.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 
@@ -31,10 +30,11 @@ public:
         z -= detail::deadlock_losing(g_, *pool_.acquire(), stats_);
         r.safe = z;
         const std::size_t k = g_.goals(player::sys).size();
+        // Empty rank vectors record nothing.
         r.ranks.resize(k);
         for (goal_ranks& gr : r.ranks) {
-            gr.rank.assign(g_.num_states(), no_rank);
-            gr.assumption.assign(g_.num_states(), 0);
+            gr.rank.assign(options_.record_ranks ? g_.num_states() : 0, no_rank);
+            gr.assumption.assign(options_.record_ranks ? g_.num_states() : 0, 0);
         }
         bool lost = !initial_condition_holds(g_, z, options_.init);
         while (!(lost && options_.stop_early)) {
@@ -43,14 +43,16 @@ public:
             tbb::parallel_for(std::size_t{0}, k, [&](std::size_t j) { reach[j] = least_fixpoint(j, z, r.ranks[j]); });
             bit_set next = z;
             for (const bit_set& y : reach) next &= y;
-            if (next == z) break;
+            const bool stable = next == z;
             z = std::move(next);
+            if (options_.progress) options_.progress({r.outer_iterations, z.count()});
+            if (stable) break;
             lost = !initial_condition_holds(g_, z, options_.init);
         }
         r.complete = !(lost && options_.stop_early);
         r.realizable = !lost;
         r.winning = std::move(z);
-        if (!r.complete || !r.realizable) r.ranks.clear();
+        if (!r.complete || !r.realizable || !options_.record_ranks) r.ranks.clear();
         r.edge_visits = stats_.edge_visits.load();
         return r;
     }
@@ -66,6 +68,7 @@ private:
             return y;
         }
         std::fill(out.rank.begin(), out.rank.end(), no_rank);
+        const bool record = !out.rank.empty();
         const node_id first_choice = g_.num_states();
         // Choices with a reply that reaches the goal inside Z or enters Y.
         bit_set good_choice(g_.num_choices());
@@ -94,10 +97,11 @@ private:
             bit_set fresh(g_.num_states());
             for (std::size_t a = 0; a < x.size(); ++a) {
                 x[a] -= fresh;
-                x[a].for_each([&](std::size_t s) {
-                    out.rank[s] = round;
-                    out.assumption[s] = assumptions_[a];
-                });
+                if (record)
+                    x[a].for_each([&](std::size_t s) {
+                        out.rank[s] = round;
+                        out.assumption[s] = assumptions_[a];
+                    });
                 fresh |= x[a];
             }
             if (fresh.empty()) break;
@@ -141,9 +145,7 @@ std::uint64_t count_winning_initial(const game& g, const bit_set& winning) {
 }
 
 solve_result solve(const game& g, const solve_options& options) {
-    const int threads = options.threads ? static_cast<int>(options.threads) : tbb::info::default_concurrency();
-    tbb::task_arena arena(threads);
-    return arena.execute([&] { return gr1_solver(g, options).run(); });
+    return detail::arena_for(options.threads).execute([&] { return gr1_solver(g, options).run(); });
 }
 
 }  // namespace gr1x

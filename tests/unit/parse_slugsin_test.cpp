@@ -121,3 +121,11 @@ TEST_CASE("formats are chosen by extension or by name", "[parse]") {
     CHECK_FALSE(format_from_name("spc").has_value());
     CHECK(format_name(input_format::slugsin) == "slugsin");
 }
+
+TEST_CASE("slugsin: memory buffers nest, and ? sees only the innermost one", "[parse][slugsin]") {
+    // Found by the random differential test: a nested '$' used to write into freed memory.
+    spec s = parse_ok("[INPUT]\na\nb\n[SYS_TRANS]\n$ 1 $ 1 a\n$ 2 $ 2 b ! ? 0 & ? 0 a\n", slugsin);
+    CHECK(s[section::sys_trans][0].formula == s.exprs.variable(0, expr_type::boolean, false));
+    const expr_node& second = s.exprs[s[section::sys_trans][1].formula];
+    REQUIRE(second.op == expr_op::conjunction);  // (! b) & a: the outer ? 0 is the inner buffer's value
+}

@@ -18,9 +18,9 @@ int run_check(const check_options& o) {
     double compile_seconds = 0;
     const game g = build_game(loaded, o, compile_seconds);
     const init_mode mode = o.init_mode(loaded.format);
-    const auto start = std::chrono::steady_clock::now();
-    const solve_result r = solve(g, {.init = mode, .threads = o.threads, .stop_early = !o.no_early_stop});
-    const double solve_seconds = seconds_since(start);
+    double solve_seconds = 0;
+    const solve_result r =
+        solve_game(g, o, {.init = mode, .stop_early = !o.no_early_stop, .record_ranks = false}, solve_seconds);
 
     std::string text;
     if (o.json) {

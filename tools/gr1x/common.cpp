@@ -109,6 +109,19 @@ game build_game(const loaded_spec& s, const common_options& o, double& seconds) 
     return g;
 }
 
+solve_result solve_game(const game& g, const common_options& o, solve_options options, double& seconds) {
+    const auto start = std::chrono::steady_clock::now();
+    progress_line line(!o.quiet);
+    options.threads = o.threads;
+    options.progress = [&](const solve_progress& p) {
+        line.show(fmt::format("solving: outer iteration {} done, {} of {} states still candidates", p.outer_iterations,
+                              p.candidates, g.num_states()));
+    };
+    solve_result r = solve(g, options);
+    seconds = seconds_since(start);
+    return r;
+}
+
 void write_output(const common_options& o, const std::string& text) {
     if (o.output.empty()) {
         std::cout << text << std::flush;

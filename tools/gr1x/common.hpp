@@ -59,6 +59,9 @@ loaded_spec load_spec(const common_options& o);
 /// Builds the game, showing progress on stderr when it is a terminal and the work is slow.
 game build_game(const loaded_spec& s, const common_options& o, double& seconds);
 
+/// Solves the game, showing progress on stderr when it is a terminal and the work is slow.
+solve_result solve_game(const game& g, const common_options& o, solve_options options, double& seconds);
+
 /// Writes the command's result to stdout, or atomically to the -o file.
 void write_output(const common_options& o, const std::string& text);
 
