@@ -57,7 +57,8 @@ struct compiled_spec {
     std::vector<program> step_goal_programs;  // the goals that read the whole step: env's, then sys'
 
     std::vector<std::uint64_t> stored_mask;  // per state word: the bits of stored variables
-    bool drops_input = false;                // some input is not stored, so moves may coincide
+    bool drops_input = false;   // some input is not stored, so moves may coincide
+    bool drops_output = false;  // some output is not stored
 
     compiled_spec(const spec& s, bool drop_unread) : layout(s.variables), n(static_cast<std::uint32_t>(s.variables.size())) {
         for (std::uint32_t v = 0; v < n; ++v) (s.variables[v].owner == player::env ? inputs : outputs).push_back(v);
@@ -68,7 +69,8 @@ struct compiled_spec {
             for (std::uint32_t v : vars) slots.push_back(v + (next ? n : 0));
             return slots;
         };
-        // Slots that some transition or liveness formula reads: what a state must remember.
+        // Slots that some transition or liveness formula reads; read[v] for a current slot v
+        // means the state must remember variable v.
         std::vector<bool> read(2 * std::size_t{n}, false);
         auto note_reads = [&](const program& p) {
             for (slot_id slot : p.support) read[slot] = true;
@@ -91,31 +93,24 @@ struct compiled_spec {
         for (int p = 0; p < 2; ++p) {
             for (const conjunct& c : s[liveness[p]]) goals[p].push_back(classify(detail::compile_formula(s.exprs, c.formula, n), n));
             if (goals[p].empty()) goals[p].push_back(classify(program{{{.value = 1}}, {}}, n));  // slugs' default `1`
-            for (std::uint32_t g = 0; g < goals[p].size(); ++g) {
-                note_reads(goals[p][g].code);
-                if (goals[p][g].kind == goal_program::reads::step) step_goal_programs.push_back(goals[p][g].code);
+            for (const goal_program& g : goals[p]) {
+                note_reads(g.code);
+                // A goal on a next value is evaluated on the target state: that variable stays too.
+                for (slot_id slot : g.code.support)
+                    if (slot >= n) read[slot - n] = true;
+                if (g.kind == goal_program::reads::step) step_goal_programs.push_back(g.code);
             }
         }
-        // A goal reading a next value is evaluated on the target state, so that variable stays too.
         stored_mask.assign(layout.words, 0);
         for (std::uint32_t v = 0; v < n; ++v) {
-            const bool keep = !drop_unread || read[v] || goals_read_next(v);
+            const bool keep = !drop_unread || read[v];
             layout.stored[v] = keep;
-            if (!keep && s.variables[v].owner == player::env) drops_input = true;
+            if (!keep) (s.variables[v].owner == player::env ? drops_input : drops_output) = true;
             const state_layout::field& f = layout.fields[v];
             if (keep && f.width > 0) stored_mask[f.word] |= ((std::uint64_t{1} << f.width) - 1) << f.shift;
         }
     }
-
-    bool goals_read_next(std::uint32_t v) const {
-        for (const auto& list : goals)
-            for (const goal_program& g : list)
-                if (std::binary_search(g.code.support.begin(), g.code.support.end(), n + v)) return true;
-        return false;
-    }
-    bool drops_variables() const {
-        return std::find(layout.stored.begin(), layout.stored.end(), false) != layout.stored.end();
-    }
+    bool drops_variables() const { return drops_input || drops_output; }
 
     // Sets slots [offset, offset + n) to the values of the packed state.
     void load(std::span<interval> slots, std::span<const std::uint64_t> packed, std::uint32_t offset,
@@ -137,12 +132,14 @@ struct expansion {
     std::vector<std::uint32_t> choice_counts;   // per state
     std::vector<std::uint32_t> reply_counts;    // per choice
     std::vector<std::uint64_t> targets;         // words per reply
+    std::vector<std::uint64_t> target_hashes;   // per reply, for the state table
     std::vector<bool> step_goal_bits;           // per reply, per step goal
 
     void clear() {
         choice_counts.clear();
         reply_counts.clear();
         targets.clear();
+        target_hashes.clear();
         step_goal_bits.clear();
     }
 };
@@ -150,8 +147,12 @@ struct expansion {
 // Per-thread successor enumeration.
 class expander {
 public:
-    explicit expander(const compiled_spec& c)
-        : c_(c), slots_(c.domains), env_ws_(c.env_trans->make_workspace()), sys_ws_(c.sys_trans->make_workspace()) {}
+    expander(const compiled_spec& c, const detail::state_table& table)
+        : c_(c),
+          table_(table),
+          slots_(c.domains),
+          env_ws_(c.env_trans->make_workspace()),
+          sys_ws_(c.sys_trans->make_workspace()) {}
 
     void expand(expansion& e) {
         const std::uint32_t w = c_.layout.words;
@@ -173,7 +174,9 @@ public:
                 c_.sys_trans->solve(*sys_ws_, slots_, replies_);
                 e.reply_counts.push_back(static_cast<std::uint32_t>(replies_.size() / w));
                 for (std::size_t r = 0; r < replies_.size(); r += w) {
+                    const std::size_t at = e.targets.size();
                     for (std::uint32_t i = 0; i < w; ++i) e.targets.push_back((x[i] | replies_[r + i]) & c_.stored_mask[i]);
+                    e.target_hashes.push_back(table_.hash(std::span(e.targets).subspan(at, w)));
                     if (!choice_goals_.empty()) record_step_goals(e, std::span(replies_.data() + r, w));
                 }
                 c_.forget(slots_, c_.n, c_.inputs);
@@ -198,6 +201,7 @@ private:
     }
 
     const compiled_spec& c_;
+    const detail::state_table& table_;  // only its hash function, which reads no table state
     std::vector<interval> slots_;
     std::unique_ptr<section_solver::workspace> env_ws_, sys_ws_;
     detail::evaluator eval_;
@@ -215,7 +219,7 @@ std::uint64_t physical_memory() {
 class builder {
 public:
     builder(const spec& s, const compile_options& o)
-        : c_(s, o.drop_unread_variables), options_(o), table_(c_.layout.words), experts_([this] { return expander(c_); }) {
+        : c_(s, o.drop_unread_variables), options_(o), table_(c_.layout.words), experts_([this] { return expander(c_, table_); }) {
         memory_limit_ = o.max_memory_bytes ? o.max_memory_bytes : physical_memory() / 4 * 3;
         parts_.layout = c_.layout;
         parts_.choice_begin = {0};
@@ -238,6 +242,7 @@ public:
 
 private:
     static constexpr std::uint32_t batch_states = 64;
+    static constexpr std::size_t prefetch_distance = 8;
 
     void add_initial_states() {
         const std::uint32_t w = c_.layout.words;
@@ -262,8 +267,9 @@ private:
         }
     }
 
-    node_id insert(std::span<const std::uint64_t> state) {
-        const node_id id = table_.insert(state);
+    node_id insert(std::span<const std::uint64_t> state) { return insert(state, table_.hash(state)); }
+    node_id insert(std::span<const std::uint64_t> state, std::uint64_t hash) {
+        const node_id id = table_.insert(state, hash);
         if (options_.max_states != 0 && table_.size() > options_.max_states)
             throw limit_error("state limit reached: more than " + std::to_string(options_.max_states) +
                               " states (--max-states); " + std::to_string(expanded_) + " states expanded, " +
@@ -324,7 +330,9 @@ private:
                 const std::size_t begin = reply_targets_.size();
                 ++serial_;
                 for (std::uint32_t r = 0; r < replies; ++r, ++reply, bit += nbits) {
-                    const node_id t = insert(std::span(e.targets.data() + reply * w, w));
+                    // Hide the table's cache misses: start loading a few replies ahead.
+                    if (reply + prefetch_distance < e.target_hashes.size()) table_.prefetch(e.target_hashes[reply + prefetch_distance]);
+                    const node_id t = insert(std::span(e.targets.data() + reply * w, w), e.target_hashes[reply]);
                     // Without the dropped variables, different replies can reach the same state.
                     if (dedupe) {
                         if (last_serial_.size() <= t) last_serial_.resize(std::max<std::size_t>(t + 1, 2 * last_serial_.size()), 0);

@@ -182,15 +182,37 @@ std::span<const std::uint64_t> section_solver::all_values(workspace& ws, std::ui
 void section_solver::solve_component(workspace& ws, std::span<interval> slots, const component& comp,
                                      std::vector<std::uint64_t>& solutions) const {
     const std::size_t n = comp.vars.size();
-    // touching[k]: the residuals that read comp.vars[k].
-    std::vector<std::vector<const program*>> touching(n);
-    for (std::uint32_t r : comp.residuals) {
-        const program& p = ws.residuals[r];
-        for (std::size_t k = 0; k < n; ++k)
-            if (std::binary_search(p.support.begin(), p.support.end(), comp.vars[k])) touching[k].push_back(&p);
+    auto reads = [&](std::uint32_t r, slot_id v) {
+        const std::vector<slot_id>& sup = ws.residuals[r].support;
+        return std::binary_search(sup.begin(), sup.end(), v);
+    };
+    // Assign first the slots that leave some residual with the fewest open slots, so that
+    // residuals are decided, and prune, high up in the search tree.
+    std::vector<slot_id> vars;
+    std::vector<std::size_t> open(comp.residuals.size());
+    for (std::size_t r = 0; r < open.size(); ++r) open[r] = ws.residuals[comp.residuals[r]].support.size();
+    std::vector<bool> placed(n, false);
+    while (vars.size() < n) {
+        std::size_t best = n, best_open = ~std::size_t{0};
+        for (std::size_t k = 0; k < n; ++k) {
+            if (placed[k]) continue;
+            std::size_t fewest = ~std::size_t{0} - 1;
+            for (std::size_t r = 0; r < open.size(); ++r)
+                if (reads(comp.residuals[r], comp.vars[k])) fewest = std::min(fewest, open[r]);
+            if (fewest < best_open) best = k, best_open = fewest;
+        }
+        placed[best] = true;
+        vars.push_back(comp.vars[best]);
+        for (std::size_t r = 0; r < open.size(); ++r)
+            if (reads(comp.residuals[r], comp.vars[best])) --open[r];
     }
+    // touching[k]: the residuals that read vars[k].
+    std::vector<std::vector<const program*>> touching(n);
+    for (std::uint32_t r : comp.residuals)
+        for (std::size_t k = 0; k < n; ++k)
+            if (reads(r, vars[k])) touching[k].push_back(&ws.residuals[r]);
     std::vector<interval> domain(n);
-    for (std::size_t k = 0; k < n; ++k) domain[k] = slots[comp.vars[k]];
+    for (std::size_t k = 0; k < n; ++k) domain[k] = slots[vars[k]];
     const std::uint32_t w = layout_.words;
 
     // Narrows slot k to [lo, hi]; prunes when a residual is decided false; splits until single values.
@@ -199,17 +221,17 @@ void section_solver::solve_component(workspace& ws, std::span<interval> slots, c
             const std::size_t at = solutions.size();
             solutions.resize(at + w, 0);
             for (std::size_t j = 0; j < n; ++j)
-                layout_.store(std::span(solutions).subspan(at, w), comp.vars[j] % num_vars_, slots[comp.vars[j]].low);
+                layout_.store(std::span(solutions).subspan(at, w), vars[j] % num_vars_, slots[vars[j]].low);
             return;
         }
-        slots[comp.vars[k]] = {lo, hi};
+        slots[vars[k]] = {lo, hi};
         if (interval{lo, hi} != domain[k])
             for (const program* p : touching[k])
                 if (ws.eval.evaluate(*p, slots) == bool_false) return;
         if (lo == hi) {
             if (k + 1 < n) {
                 self(self, k + 1, domain[k + 1].low, domain[k + 1].high);
-                slots[comp.vars[k + 1]] = domain[k + 1];
+                slots[vars[k + 1]] = domain[k + 1];
             } else {
                 self(self, k + 1, 0, 0);
             }
@@ -220,7 +242,7 @@ void section_solver::solve_component(workspace& ws, std::span<interval> slots, c
         self(self, k, mid + 1, hi);
     };
     narrow(narrow, 0, domain[0].low, domain[0].high);
-    slots[comp.vars[0]] = domain[0];
+    slots[vars[0]] = domain[0];
 }
 
 void section_solver::solve(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const {

@@ -15,10 +15,15 @@ public:
 
     std::uint32_t size() const { return count_; }
 
-    /// The id of `state`, adding it when new.
-    std::uint32_t insert(std::span<const std::uint64_t> state) {
+    /// The hash insert() uses; pure, so workers can compute it ahead.
+    std::uint64_t hash(std::span<const std::uint64_t> state) const { return hash(state.data()); }
+
+    /// Starts loading the slot where a state with hash `h` would be found.
+    void prefetch(std::uint64_t h) const { __builtin_prefetch(&slots_[h & (slots_.size() - 1)]); }
+
+    /// The id of `state`, whose hash is `h`, adding it when new.
+    std::uint32_t insert(std::span<const std::uint64_t> state, std::uint64_t h) {
         if (2 * (std::uint64_t{count_} + 1) > slots_.size()) grow();
-        const std::uint64_t h = hash(state.data());
         const std::uint64_t tag = h & ~std::uint64_t{0xffffffff};
         const std::size_t mask = slots_.size() - 1;
         for (std::size_t i = h & mask;; i = (i + 1) & mask) {

@@ -2,7 +2,9 @@
 
 #include "parse/front_ends.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <optional>
 #include <vector>
 
 namespace gr1x::detail {
@@ -34,23 +36,45 @@ bool is_operator(std::string_view t) {
     return t == "!" || t == "&" || t == "|" || t == "^" || t == "$" || t == "?" || t == "0" || t == "1";
 }
 
-// Recursive descent over the tokens of one line. Nesting is bounded so that hostile input
-// cannot exhaust the stack.
+// Reads the tokens of one line left to right, keeping the operators that still wait for
+// operands on an explicit stack, so that deep nesting (long prefix conjunctions are common)
+// cannot exhaust the call stack.
 class prefix_parser {
 public:
     prefix_parser(const source_line& line, section in, spec_builder& b)
         : tokens_(split_tokens(line)), in_(in), b_(b), end_column_(line.column + static_cast<std::uint32_t>(line.text.size())) {}
 
     expr_id parse_line() {
-        expr_id f = formula(0);
-        if (pos_ < tokens_.size())
-            throw line_error{tokens_[pos_].column,
-                             "unexpected '" + std::string(tokens_[pos_].text) + "' after a complete formula"};
-        return f;
+        std::vector<frame> stack;
+        for (;;) {
+            std::optional<expr_id> value = read_token(stack);
+            // Hand each complete operand to the operator waiting for it.
+            while (value) {
+                if (stack.empty()) {
+                    if (pos_ < tokens_.size())
+                        throw line_error{tokens_[pos_].column,
+                                         "unexpected '" + std::string(tokens_[pos_].text) + "' after a complete formula"};
+                    return *value;
+                }
+                frame& f = stack.back();
+                f.operands.push_back(*value);
+                value.reset();
+                if (f.operands.size() == f.needed) {
+                    value = reduce(f);
+                    stack.pop_back();
+                }
+            }
+        }
     }
 
 private:
-    static constexpr int max_depth = 10000;
+    // An operator and the operands it has so far; a '$' buffer collects its elements, which a
+    // '?' in a later element of the same buffer may recall.
+    struct frame {
+        std::string_view op;
+        std::size_t needed;
+        std::vector<expr_id> operands;
+    };
 
     const token& next_token() {
         if (pos_ >= tokens_.size()) throw line_error{end_column_, "the formula ends too early: an operand is missing"};
@@ -65,38 +89,35 @@ private:
         return n;
     }
 
-    expr_id formula(int depth) {
-        if (depth > max_depth) throw line_error{tokens_[pos_ - 1].column, "the formula is nested too deeply"};
+    // Consumes one token: an operator goes on the stack, an operand is returned.
+    std::optional<expr_id> read_token(std::vector<frame>& stack) {
         const token& t = next_token();
-        expr_store& e = b_.exprs();
-        if (t.text == "!") return e.negation(formula(depth + 1));
-        if (t.text == "&" || t.text == "|" || t.text == "^") {
-            expr_id a = formula(depth + 1);
-            expr_id c = formula(depth + 1);
-            return t.text == "&" ? e.conjunction(a, c) : t.text == "|" ? e.disjunction(a, c) : e.exclusive_or(a, c);
+        if (t.text == "!") {
+            stack.push_back({t.text, 1, {}});
+            return std::nullopt;
         }
-        if (t.text == "0" || t.text == "1") return e.boolean(t.text == "1");
+        if (t.text == "&" || t.text == "|" || t.text == "^") {
+            stack.push_back({t.text, 2, {}});
+            return std::nullopt;
+        }
         if (t.text == "$") {
             const std::size_t n = number(next_token(), "the size of the memory buffer after '$'");
             if (n == 0) throw line_error{t.column, "a '$' memory buffer needs at least one element"};
-            buffers_.emplace_back();
-            for (std::size_t k = 0; k < n; ++k) {
-                // Parse first: a nested '$' grows buffers_, which would leave a reference dangling.
-                const expr_id element = formula(depth + 1);
-                buffers_.back().push_back(element);
-            }
-            expr_id result = buffers_.back().back();
-            buffers_.pop_back();
-            return result;
+            stack.push_back({t.text, n, {}});
+            return std::nullopt;
         }
+        expr_store& e = b_.exprs();
+        if (t.text == "0" || t.text == "1") return e.boolean(t.text == "1");
         if (t.text == "?") {
-            if (buffers_.empty()) throw line_error{t.column, "'?' recalls a memory element outside of any '$' buffer"};
+            // Only the innermost enclosing buffer is visible.
+            auto buffer = std::find_if(stack.rbegin(), stack.rend(), [](const frame& f) { return f.op == "$"; });
+            if (buffer == stack.rend()) throw line_error{t.column, "'?' recalls a memory element outside of any '$' buffer"};
             const token& index = next_token();
             const std::size_t k = number(index, "a memory element index after '?'");
-            if (k >= buffers_.back().size())
+            if (k >= buffer->operands.size())
                 throw line_error{index.column, "'? " + std::to_string(k) + "' refers to a memory element that is not stored yet "
                                                "(only elements before the current one can be recalled)"};
-            return buffers_.back()[k];
+            return buffer->operands[k];
         }
         const bool next = t.text.back() == '\'';
         const std::string_view name = next ? t.text.substr(0, t.text.size() - 1) : t.text;
@@ -106,12 +127,20 @@ private:
         return e.variable(var, expr_type::boolean, next);
     }
 
+    expr_id reduce(const frame& f) {
+        expr_store& e = b_.exprs();
+        if (f.op == "!") return e.negation(f.operands[0]);
+        if (f.op == "&") return e.conjunction(f.operands[0], f.operands[1]);
+        if (f.op == "|") return e.disjunction(f.operands[0], f.operands[1]);
+        if (f.op == "^") return e.exclusive_or(f.operands[0], f.operands[1]);
+        return f.operands.back();  // a buffer's value is its last element
+    }
+
     std::vector<token> tokens_;
     std::size_t pos_ = 0;
     section in_;
     spec_builder& b_;
     std::uint32_t end_column_;
-    std::vector<std::vector<expr_id>> buffers_;
 };
 
 void declare_boolean(spec_builder& b, player owner, const source_line& line) {

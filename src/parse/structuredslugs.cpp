@@ -98,7 +98,8 @@ public:
     }
 
 private:
-    static constexpr int max_depth = 1000;
+    // Each level of nesting costs a few stack frames; no hand-written formula comes near this.
+    static constexpr int max_depth = 256;
 
     const token& peek() const { return tokens_[pos_]; }
     bool accept(std::initializer_list<std::string_view> ops) {

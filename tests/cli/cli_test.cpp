@@ -86,7 +86,7 @@ TEST_CASE("bad usage exits 2", "[cli]") {
     CHECK(run_process(gr1x_cli + " check --format structuredslugs " + write_temp("spec.txt", unrealizable)).exit_code == 20);
 }
 
-TEST_CASE("--help describes the commands and options", "[cli]") {
+TEST_CASE("help describes the commands and options", "[cli]") {
     auto top = run_process(gr1x_cli + " --help");
     CHECK(top.exit_code == 0);
     CHECK(top.out.find("check") != std::string::npos);
@@ -97,14 +97,14 @@ TEST_CASE("--help describes the commands and options", "[cli]") {
         CHECK(check.out.find(option) != std::string::npos);
 }
 
-TEST_CASE("--max-states stops with exit 3 and says how far it got", "[cli]") {
+TEST_CASE("check --max-states stops with exit 3 and says how far it got", "[cli]") {
     auto r = run_process(gr1x_cli + " check --max-states 5 " + specs + "/slugs/ring40.structuredslugs");
     CHECK(r.exit_code == 3);
     CHECK(r.out.empty());
     CHECK(r.err.find("state limit reached: more than 5 states") != std::string::npos);
 }
 
-TEST_CASE("-o writes the result atomically and leaves the file alone on failure", "[cli]") {
+TEST_CASE("check -o writes the result atomically and leaves the file alone on failure", "[cli]") {
     const std::string out = "/tmp/gr1x_cli_test_result.json";
     std::remove(out.c_str());
     auto r = run_process(gr1x_cli + " check --json -o " + out + " " + specs + "/slugs/delivery.structuredslugs");

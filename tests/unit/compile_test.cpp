@@ -162,7 +162,7 @@ TEST_CASE("the initial condition may be unsatisfiable for either player", "[comp
     CHECK((empty_group.initial().group(0).empty() || empty_group.initial().group(1).empty()));
 }
 
-TEST_CASE("--max-states stops the build with a limit_error that says how far it got", "[compile]") {
+TEST_CASE("a state limit stops the build with a limit_error that says how far it got", "[compile]") {
     const std::string counter = "[OUTPUT]\nc:0...99\n[SYS_INIT]\nc = 0\n[SYS_TRANS]\nc' = c + 1 | c = 99\n";
     CHECK(compile_text(counter).num_states() == 100);
     compile_options limited;

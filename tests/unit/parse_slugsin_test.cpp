@@ -98,11 +98,12 @@ TEST_CASE("slugsin: every bad line is reported, in order", "[parse][slugsin][err
     CHECK(r.errors[2].where.line == 7);
 }
 
-TEST_CASE("slugsin: hostile nesting is an error, not a crash", "[parse][slugsin][errors]") {
+TEST_CASE("slugsin: deep nesting parses without exhausting the stack", "[parse][slugsin]") {
     std::string deep = "[INPUT]\na\n[SYS_TRANS]\n";
-    for (int k = 0; k < 20000; ++k) deep += "! ";
+    for (int k = 0; k < 100000; ++k) deep += "& a ";
     deep += "a\n";
-    CHECK(first_error(deep, slugsin).find("nested too deeply") != std::string::npos);
+    spec s = parse_ok(deep, slugsin);
+    CHECK(s[section::sys_trans][0].formula == s.exprs.variable(0, expr_type::boolean, false));  // a & a & ... = a
     CHECK(first_error(std::string("[INPUT]\na\0b\n", 12), slugsin).find("NUL") != std::string::npos);
 }
 

@@ -116,7 +116,7 @@ TEST_CASE("generalized goals must all recur; the environment may block by waitin
     const std::vector<std::vector<choice>> waiting = {{{{0, "0", "0"}}, {{1, "1", "0"}}}, {{{0, "1", "1"}}}};
     CHECK(solve_all(make_game(waiting, {{0}})).realizable);
     std::vector<std::vector<choice>> no_assumption = waiting;
-    no_assumption[0][0][0].env = "1";
+    no_assumption[0][0][0] = reply{0, "1", "0"};
     CHECK_FALSE(solve_all(make_game(no_assumption, {{0}})).realizable);
 }
 
