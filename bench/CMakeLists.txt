@@ -1,4 +1,5 @@
 # Benchmark runners (not tests): built when GR1X_BUILD_BENCH is ON. See bench/README.md.
+find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -6,7 +7,7 @@ find_package(nlohmann_json 3 REQUIRED)
 # tabulates sizes, times and peak memory (optionally against slugs' EXPECTED.md).
 add_executable(gr1x_bench gr1x_bench.cpp)
 target_compile_features(gr1x_bench PRIVATE cxx_std_20)
-target_link_libraries(gr1x_bench PRIVATE fmt::fmt nlohmann_json::nlohmann_json gr1x_build_flags)
+target_link_libraries(gr1x_bench PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json gr1x_build_flags)
 if(TARGET gr1x)
   # Default --gr1x: the command-line tool of this build tree.
   target_compile_definitions(gr1x_bench PRIVATE GR1X_BENCH_DEFAULT_GR1X="$<TARGET_FILE:gr1x>")
@@ -15,4 +16,4 @@ endif()
 
 # attractor_bench: the solver alone on large synthetic games built through gr1x::game_parts.
 add_executable(attractor_bench attractor_bench.cpp)
-target_link_libraries(attractor_bench PRIVATE gr1x::gr1x fmt::fmt TBB::tbb gr1x_build_flags)
+target_link_libraries(attractor_bench PRIVATE gr1x::gr1x CLI11::CLI11 fmt::fmt TBB::tbb gr1x_build_flags)

@@ -7,6 +7,7 @@
 #include <gr1x/game.hpp>
 #include <gr1x/solve.hpp>
 
+#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 #include <tbb/info.h>
 
@@ -21,24 +22,10 @@
 #include <exception>
 #include <optional>
 #include <string>
-#include <string_view>
 #include <utility>
 #include <vector>
 
 namespace {
-
-const char* const usage_text =
-    "usage: attractor_bench [--edges N] [--seed S] [--threads T] [--repeat R] [--init ae|all]\n"
-    "                       [--env-density D] [--sys-density D] [--deadlocks D]\n"
-    "\n"
-    "  --edges N        reply edges of the synthetic game (default 10000000)\n"
-    "  --seed S         seed of the generator (default 1)\n"
-    "  --threads T      the 'all cores' thread count (default: TBB's default concurrency)\n"
-    "  --repeat R       solve each configuration R times and report the fastest (default 3)\n"
-    "  --init ae|all    initial-state semantics (default ae)\n"
-    "  --env-density D  fraction of reply edges in each of the 2 assumptions of the GR(1) variant (default 0.5)\n"
-    "  --sys-density D  fraction of reply edges in each of the 2 guarantees of the GR(1) variant (default 0.05)\n"
-    "  --deadlocks D    fraction of choices without replies (system deadlocks) (default 0.002)\n";
 
 struct options {
     std::uint64_t edges = 10'000'000;
@@ -51,61 +38,51 @@ struct options {
     double deadlocks = 0.002;
 };
 
-struct usage_failure {
-    std::string message;
-};
-
-std::uint64_t parse_count(std::string_view name, const std::string& v) {
-    char* end = nullptr;
-    const unsigned long long n = std::strtoull(v.c_str(), &end, 10);
-    if (v.empty() || v[0] == '-' || *end != '\0') throw usage_failure{fmt::format("{}: not a count: '{}'", name, v)};
-    return n;
-}
-
-double parse_fraction(std::string_view name, const std::string& v) {
-    char* end = nullptr;
-    const double d = std::strtod(v.c_str(), &end);
-    if (v.empty() || *end != '\0' || !(d >= 0 && d <= 1))
-        throw usage_failure{fmt::format("{}: not a fraction in [0, 1]: '{}'", name, v)};
-    return d;
-}
-
-options parse_arguments(int argc, char** argv) {
-    options o;
-    for (int k = 1; k < argc; ++k) {
-        const std::string_view arg = argv[k];
-        auto value = [&]() -> std::string {
-            if (k + 1 >= argc) throw usage_failure{fmt::format("option {} needs a value", arg)};
-            return argv[++k];
-        };
-        if (arg == "-h" || arg == "--help") {
-            std::fputs(usage_text, stdout);
-            std::exit(0);
-        } else if (arg == "--edges") {
-            o.edges = parse_count(arg, value());
-            if (o.edges < 1000 || o.edges > 2'000'000'000) throw usage_failure{"--edges must be in [1000, 2e9]"};
-        } else if (arg == "--seed") {
-            o.seed = parse_count(arg, value());
-        } else if (arg == "--threads") {
-            o.threads = static_cast<unsigned>(std::min<std::uint64_t>(parse_count(arg, value()), 4096));
-        } else if (arg == "--repeat") {
-            o.repeat = static_cast<unsigned>(std::clamp<std::uint64_t>(parse_count(arg, value()), 1, 1000));
-        } else if (arg == "--init") {
-            const std::string v = value();
-            if (v != "ae" && v != "all") throw usage_failure{"--init must be ae or all"};
-            o.init = v == "ae" ? gr1x::init_mode::ae : gr1x::init_mode::all;
-        } else if (arg == "--env-density") {
-            o.env_density = parse_fraction(arg, value());
-        } else if (arg == "--sys-density") {
-            o.sys_density = parse_fraction(arg, value());
-        } else if (arg == "--deadlocks") {
-            o.deadlocks = parse_fraction(arg, value());
-        } else {
-            throw usage_failure{fmt::format("unknown argument '{}'", arg)};
-        }
-    }
+/// Reads the command line into `o`; throws CLI::ParseError (--help included).
+void parse_arguments(CLI::App& app, options& o, int argc, char** argv) {
+    // Counts are plain decimal digits (CLI11 alone would also read 0x10 as hex and 010 as octal).
+    // Installed with transform() so that it runs before the clamping transforms of --threads and --repeat.
+    const CLI::Validator count(
+        [](const std::string& v) {
+            return !v.empty() && v.find_first_not_of("0123456789") == std::string::npos ? std::string()
+                                                                                        : "not a count: '" + v + "'";
+        },
+        "");
+    // A fraction in [0, 1]; CLI::Range alone lets "nan" through (no comparison with NaN is true).
+    auto add_fraction = [&app](const char* name, double& value, const char* help) {
+        app.add_option(name, value, help)
+            ->type_name("D")
+            ->capture_default_str()
+            ->check(CLI::Range(0.0, 1.0))
+            ->check([](const std::string& v) {
+                return std::isnan(std::strtod(v.c_str(), nullptr)) ? "not a fraction in [0, 1]: '" + v + "'"
+                                                                   : std::string();
+            });
+    };
+    std::string init = "ae";
+    app.add_option("--edges", o.edges, "reply edges of the synthetic game")
+        ->type_name("N")
+        ->capture_default_str()
+        ->check(CLI::Range(std::uint64_t{1000}, std::uint64_t{2'000'000'000}))
+        ->transform(count);
+    app.add_option("--seed", o.seed, "seed of the generator")->type_name("S")->capture_default_str()->transform(count);
+    app.add_option("--threads", o.threads, "the 'all cores' thread count (default: TBB's default concurrency)")
+        ->type_name("T")
+        ->transform(CLI::Bound(std::uint64_t{0}, std::uint64_t{4096}))
+        ->transform(count);
+    app.add_option("--repeat", o.repeat, "solve each configuration R times and report the fastest")
+        ->type_name("R")
+        ->capture_default_str()
+        ->transform(CLI::Bound(std::uint64_t{1}, std::uint64_t{1000}))
+        ->transform(count);
+    app.add_option("--init", init, "initial-state semantics")->capture_default_str()->check(CLI::IsMember({"ae", "all"}));
+    add_fraction("--env-density", o.env_density,
+                 "fraction of reply edges in each of the 2 assumptions of the GR(1) variant");
+    add_fraction("--sys-density", o.sys_density, "fraction of reply edges in each of the 2 guarantees of the GR(1) variant");
+    add_fraction("--deadlocks", o.deadlocks, "fraction of choices without replies (system deadlocks)");
+    app.parse(argc, argv);
+    o.init = init == "ae" ? gr1x::init_mode::ae : gr1x::init_mode::all;
     if (o.threads == 0) o.threads = static_cast<unsigned>(std::max(1, tbb::info::default_concurrency()));
-    return o;
 }
 
 // SplitMix64: small, fast, and the same sequence on every platform (unlike std::*_distribution).
@@ -266,11 +243,14 @@ int run(const options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    CLI::App app{"attractor_bench: the GR(1) solver alone, on large synthetic games (deterministic for a given --seed)",
+                 "attractor_bench"};
+    options o;
     try {
-        return run(parse_arguments(argc, argv));
-    } catch (const usage_failure& f) {
-        std::fprintf(stderr, "attractor_bench: error: %s\n\n%s", f.message.c_str(), usage_text);
-        return 2;
+        parse_arguments(app, o, argc, argv);
+        return run(o);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e) == 0 ? 0 : 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "attractor_bench: error: %s\n", e.what());
         return 1;

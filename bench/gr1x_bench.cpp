@@ -3,6 +3,7 @@
 // wall time, throughput and peak memory. With --expected it compares against the verdicts and
 // run times of slugs listed in a corpus' EXPECTED.md. See bench/README.md.
 
+#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
@@ -22,6 +23,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -51,21 +53,6 @@ constexpr int exit_unrealizable = 20;
 constexpr double slugs_fast_seconds = 1.0;
 constexpr double gr1x_fast_seconds = 0.020;
 
-const char* const usage_text =
-    "usage: gr1x_bench [--gr1x PATH] [--timeout SECONDS] [--init ae|all] [--threads N]\n"
-    "                  [--max-memory MIB] [--expected EXPECTED.md] [--markdown] FILE_OR_DIR...\n"
-    "\n"
-    "Runs `gr1x check SPEC --json --quiet` on each spec (directories are searched recursively\n"
-    "for *.slugsin and *.structuredslugs) and prints one row per spec.\n"
-    "\n"
-    "  --gr1x PATH          the gr1x binary (default: " GR1X_BENCH_DEFAULT_GR1X ")\n"
-    "  --timeout SECONDS    kill a run after this wall time (default 60)\n"
-    "  --init ae|all        initial-state semantics passed to gr1x (default ae)\n"
-    "  --threads N          passed to gr1x (default: gr1x's default, all cores)\n"
-    "  --max-memory MIB     passed to gr1x (default: gr1x's default, 3/4 of the RAM)\n"
-    "  --expected FILE      slugs' EXPECTED.md: adds expected verdict, MATCH/MISMATCH, slugs seconds\n"
-    "  --markdown           print a markdown table instead of aligned text\n";
-
 struct options {
     std::string gr1x = GR1X_BENCH_DEFAULT_GR1X;
     double timeout = 60;
@@ -85,46 +72,40 @@ bool all_digits(std::string_view s) {
     return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
-options parse_arguments(int argc, char** argv) {
-    options o;
-    for (int k = 1; k < argc; ++k) {
-        const std::string_view arg = argv[k];
-        auto value = [&]() -> std::string {
-            if (k + 1 >= argc) throw usage_failure{fmt::format("option {} needs a value", arg)};
-            return argv[++k];
-        };
-        if (arg == "-h" || arg == "--help") {
-            std::fputs(usage_text, stdout);
-            std::exit(0);
-        } else if (arg == "--gr1x") {
-            o.gr1x = value();
-        } else if (arg == "--timeout") {
-            const std::string v = value();
-            char* end = nullptr;
-            o.timeout = std::strtod(v.c_str(), &end);
-            if (end == v.c_str() || *end != '\0' || !(o.timeout > 0))
-                throw usage_failure{fmt::format("--timeout: not a positive number of seconds: '{}'", v)};
-        } else if (arg == "--init") {
-            o.init = value();
-            if (o.init != "ae" && o.init != "all") throw usage_failure{"--init must be ae or all"};
-        } else if (arg == "--threads") {
-            o.threads = value();
-            if (!all_digits(*o.threads)) throw usage_failure{"--threads needs a non-negative integer"};
-        } else if (arg == "--max-memory") {
-            o.max_memory = value();
-            if (!all_digits(*o.max_memory)) throw usage_failure{"--max-memory needs a non-negative integer (MiB)"};
-        } else if (arg == "--expected") {
-            o.expected = fs::path(value());
-        } else if (arg == "--markdown") {
-            o.markdown = true;
-        } else if (arg.size() > 1 && arg[0] == '-') {
-            throw usage_failure{fmt::format("unknown option '{}'", arg)};
-        } else {
-            o.inputs.emplace_back(arg);
-        }
-    }
-    if (o.inputs.empty()) throw usage_failure{"no FILE_OR_DIR given"};
-    return o;
+void add_options(CLI::App& app, options& o) {
+    // --threads and --max-memory go to gr1x as given, so they are kept as text: plain digits.
+    const auto non_negative_integer = [](const std::string& v) {
+        return all_digits(v) ? std::string() : "not a non-negative integer: '" + v + "'";
+    };
+    app.add_option("--gr1x", o.gr1x, "the gr1x binary")->type_name("PATH")->capture_default_str();
+    app.add_option("--timeout", o.timeout, "kill a run after this wall time")
+        ->type_name("SECONDS")
+        ->capture_default_str()
+        ->check(
+            [](const std::string& v) {
+                char* end = nullptr;
+                const double seconds = std::strtod(v.c_str(), &end);
+                return end != v.c_str() && *end == '\0' && seconds > 0
+                           ? std::string()
+                           : "not a positive number of seconds: '" + v + "'";
+            },
+            "POSITIVE");
+    app.add_option("--init", o.init, "initial-state semantics passed to gr1x")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"ae", "all"}));
+    app.add_option("--threads", o.threads, "passed to gr1x (default: gr1x's default, all cores)")
+        ->type_name("N")
+        ->check(non_negative_integer, "UINT");
+    app.add_option("--max-memory", o.max_memory, "passed to gr1x (default: gr1x's default, 3/4 of the RAM)")
+        ->type_name("MIB")
+        ->check(non_negative_integer, "UINT");
+    app.add_option("--expected", o.expected,
+                   "slugs' EXPECTED.md: adds expected verdict, MATCH/MISMATCH, slugs seconds")
+        ->type_name("FILE");
+    app.add_flag("--markdown", o.markdown, "print a markdown table instead of aligned text");
+    app.add_option("FILE_OR_DIR", o.inputs,
+                   "spec files, or directories searched recursively for *.slugsin and *.structuredslugs")
+        ->required();
 }
 
 // ---------------------------------------------------------------------------------------
@@ -682,10 +663,18 @@ int run(const options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    CLI::App app{"Runs `gr1x check SPEC --json --quiet` on each spec (directories are searched recursively for "
+                 "*.slugsin and *.structuredslugs) and prints one row per spec.",
+                 "gr1x_bench"};
+    options o;
+    add_options(app, o);
     try {
-        return run(parse_arguments(argc, argv));
+        app.parse(argc, argv);
+        return run(o);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e) == 0 ? 0 : exit_usage;
     } catch (const usage_failure& f) {
-        std::fprintf(stderr, "gr1x_bench: error: %s\n\n%s", f.message.c_str(), usage_text);
+        std::fprintf(stderr, "gr1x_bench: error: %s\n\n%s", f.message.c_str(), app.help().c_str());
         return exit_usage;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "gr1x_bench: error: %s\n", e.what());
