@@ -13,7 +13,10 @@ constexpr std::uint32_t residual_false = 1;
 
 // Caches are dropped wholesale once they hold this much; they only speed things up.
 constexpr std::size_t max_residuals = 1 << 20;
-constexpr std::size_t max_cached_words = std::size_t{1} << 25;
+constexpr std::size_t max_cached_words = std::size_t{1} << 23;
+// Components with at most this many open bits are searched directly, larger ones by
+// specializing (see solutions_of).
+constexpr std::uint32_t small_search_bits = 12;
 // The whole-answer cache must hit at least as often as it misses to stay on.
 constexpr std::size_t answer_trial = 4096;
 
@@ -179,43 +182,43 @@ std::span<const std::uint64_t> section_solver::all_values(workspace& ws, std::ui
     return values;
 }
 
-void section_solver::solve_component(workspace& ws, std::span<interval> slots, const component& comp,
-                                     std::vector<std::uint64_t>& solutions) const {
-    const std::size_t n = comp.vars.size();
-    auto reads = [&](std::uint32_t r, slot_id v) {
-        const std::vector<slot_id>& sup = ws.residuals[r].support;
-        return std::binary_search(sup.begin(), sup.end(), v);
-    };
-    // Assign first the slots that leave some residual with the fewest open slots, so that
-    // residuals are decided, and prune, high up in the search tree.
-    std::vector<slot_id> vars;
-    std::vector<std::size_t> open(comp.residuals.size());
-    for (std::size_t r = 0; r < open.size(); ++r) open[r] = ws.residuals[comp.residuals[r]].support.size();
-    std::vector<bool> placed(n, false);
-    while (vars.size() < n) {
-        std::size_t best = n, best_open = ~std::size_t{0};
-        for (std::size_t k = 0; k < n; ++k) {
-            if (placed[k]) continue;
-            std::size_t fewest = ~std::size_t{0} - 1;
-            for (std::size_t r = 0; r < open.size(); ++r)
-                if (reads(comp.residuals[r], comp.vars[k])) fewest = std::min(fewest, open[r]);
-            if (fewest < best_open) best = k, best_open = fewest;
+// Appends to `out`, for every way of picking one solution from each of `parts`, the OR of the
+// picks and `prefix` (the first part varies slowest).
+void section_solver::append_product(std::span<const std::span<const std::uint64_t>> parts,
+                                    std::span<const std::uint64_t> prefix, std::vector<std::uint64_t>& out) const {
+    const std::uint32_t w = layout_.words;
+    std::vector<std::uint64_t> acc(w * (parts.size() + 1), 0);
+    std::copy(prefix.begin(), prefix.end(), acc.begin());
+    auto step = [&](auto& self, std::size_t c) -> void {
+        std::uint64_t* current = acc.data() + c * w;
+        if (c == parts.size()) {
+            out.insert(out.end(), current, current + w);
+            return;
         }
-        placed[best] = true;
-        vars.push_back(comp.vars[best]);
-        for (std::size_t r = 0; r < open.size(); ++r)
-            if (reads(comp.residuals[r], comp.vars[best])) --open[r];
-    }
+        std::uint64_t* next = current + w;
+        for (std::size_t at = 0; at < parts[c].size(); at += w) {
+            for (std::uint32_t k = 0; k < w; ++k) next[k] = current[k] | parts[c][at + k];
+            self(self, c + 1);
+        }
+    };
+    step(step, 0);
+}
+
+// Enumerates the solutions of `ids` over `vars` by assigning the slots in order, narrowing
+// integer domains by halves, and pruning whenever interval evaluation decides a residual
+// false. Cheaper than solutions_of()'s specializing search when few bits are open.
+void section_solver::search(workspace& ws, std::span<interval> slots, const std::vector<slot_id>& vars,
+                            const std::vector<std::uint32_t>& ids, std::vector<std::uint64_t>& solutions) const {
+    const std::size_t n = vars.size();
     // touching[k]: the residuals that read vars[k].
     std::vector<std::vector<const program*>> touching(n);
-    for (std::uint32_t r : comp.residuals)
+    for (std::uint32_t r : ids)
         for (std::size_t k = 0; k < n; ++k)
-            if (reads(r, vars[k])) touching[k].push_back(&ws.residuals[r]);
+            if (std::binary_search(ws.residuals[r].support.begin(), ws.residuals[r].support.end(), vars[k]))
+                touching[k].push_back(&ws.residuals[r]);
     std::vector<interval> domain(n);
     for (std::size_t k = 0; k < n; ++k) domain[k] = slots[vars[k]];
     const std::uint32_t w = layout_.words;
-
-    // Narrows slot k to [lo, hi]; prunes when a residual is decided false; splits until single values.
     auto narrow = [&](auto& self, std::size_t k, std::int64_t lo, std::int64_t hi) -> void {
         if (k == n) {
             const std::size_t at = solutions.size();
@@ -228,21 +231,138 @@ void section_solver::solve_component(workspace& ws, std::span<interval> slots, c
         if (interval{lo, hi} != domain[k])
             for (const program* p : touching[k])
                 if (ws.eval.evaluate(*p, slots) == bool_false) return;
-        if (lo == hi) {
-            if (k + 1 < n) {
-                self(self, k + 1, domain[k + 1].low, domain[k + 1].high);
-                slots[vars[k + 1]] = domain[k + 1];
-            } else {
-                self(self, k + 1, 0, 0);
-            }
+        if (lo < hi) {
+            const std::int64_t mid = lo + (hi - lo) / 2;
+            self(self, k, lo, mid);
+            self(self, k, mid + 1, hi);
             return;
         }
-        const std::int64_t mid = lo + (hi - lo) / 2;
-        self(self, k, lo, mid);
-        self(self, k, mid + 1, hi);
+        if (k + 1 < n) {
+            self(self, k + 1, domain[k + 1].low, domain[k + 1].high);
+            slots[vars[k + 1]] = domain[k + 1];
+        } else {
+            self(self, k + 1, 0, 0);
+        }
     };
     narrow(narrow, 0, domain[0].low, domain[0].high);
     slots[vars[0]] = domain[0];
+}
+
+// Groups residuals that (transitively) share a free slot.
+std::vector<std::vector<std::uint32_t>> section_solver::components_of(const workspace& ws,
+                                                                      const std::vector<std::uint32_t>& ids) const {
+    std::vector<std::uint32_t> parent(ids.size());
+    std::iota(parent.begin(), parent.end(), 0U);
+    std::vector<std::int64_t> holder(2 * std::size_t{num_vars_}, -1);  // per slot: a residual that reads it
+    for (std::uint32_t r = 0; r < ids.size(); ++r)
+        for (slot_id s : ws.residuals[ids[r]].support) {
+            if (holder[s] < 0)
+                holder[s] = r;
+            else
+                parent[find(parent, r)] = find(parent, static_cast<std::uint32_t>(holder[s]));
+        }
+    std::vector<std::vector<std::uint32_t>> groups;
+    std::vector<std::int64_t> group_of(ids.size(), -1);
+    for (std::uint32_t r = 0; r < ids.size(); ++r) {
+        const std::uint32_t root = find(parent, r);
+        if (group_of[root] < 0) {
+            group_of[root] = static_cast<std::int64_t>(groups.size());
+            groups.emplace_back();
+        }
+        groups[static_cast<std::size_t>(group_of[root])].push_back(ids[r]);
+    }
+    return groups;
+}
+
+// The solutions of the free slots that the residuals `ids` read (sorted, distinct, connected
+// through shared slots), memoized by `ids`. Few open bits are searched directly (search());
+// otherwise it branches on the slot most residuals read,
+// narrowing integer domains by halves while interval evaluation prunes, and specializes the
+// residuals to each value. Specialized residuals that coincide (as after different bits of
+// an adder that give the same partial sum) hit the memo, which keeps bit-level arithmetic
+// from blowing up into a search over all its bit patterns.
+const std::vector<std::uint64_t>& section_solver::solutions_of(workspace& ws, std::span<interval> slots,
+                                                               const std::vector<std::uint32_t>& ids) const {
+    if (auto it = ws.component_solutions.find(ids); it != ws.component_solutions.end()) return it->second;
+    std::vector<slot_id> vars;
+    for (std::uint32_t r : ids) vars.insert(vars.end(), ws.residuals[r].support.begin(), ws.residuals[r].support.end());
+    std::sort(vars.begin(), vars.end());
+    auto reads = [&](std::uint32_t r, slot_id v) {
+        const std::vector<slot_id>& sup = ws.residuals[r].support;
+        return std::binary_search(sup.begin(), sup.end(), v);
+    };
+    vars.erase(std::unique(vars.begin(), vars.end()), vars.end());
+    std::uint32_t bits = 0;
+    for (slot_id s : vars) bits += layout_.fields[s % num_vars_].width;
+    if (bits <= small_search_bits) {
+        std::vector<std::uint64_t> result;
+        search(ws, slots, vars, ids, result);
+        ws.cached_words += result.size();
+        return ws.component_solutions.emplace(ids, std::move(result)).first->second;
+    }
+    // Branch on the slot the largest residual loads first: programs compute in dependency
+    // order, so this follows the formula's own order (for an adder, the innermost sum first,
+    // after which specialized residuals of equal partial sums coincide).
+    const program& largest = ws.residuals[*std::max_element(ids.begin(), ids.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return ws.residuals[a].code.size() < ws.residuals[b].code.size();
+    })];
+    const slot_id v = std::find_if(largest.code.begin(), largest.code.end(), [](const instruction& in) {
+                          return in.op == opcode::load;
+                      })->a;
+    std::vector<std::uint32_t> touching, rest;
+    for (std::uint32_t r : ids) (reads(r, v) ? touching : rest).push_back(r);
+
+    const std::uint32_t w = layout_.words;
+    const interval domain = slots[v];
+    std::vector<std::uint64_t> result;
+    auto leaf = [&](std::int64_t x) {
+        slots[v] = {x, x};
+        std::vector<std::uint32_t> next = rest;
+        for (std::uint32_t r : touching) {
+            const std::uint32_t id = ws.intern(specialize(ws.residuals[r], slots));
+            if (id == residual_false) return;
+            if (id != residual_true) next.push_back(id);
+        }
+        slots[v] = domain;
+        std::sort(next.begin(), next.end());
+        next.erase(std::unique(next.begin(), next.end()), next.end());
+        // The other slots: groups of the specialized residuals, and slots nothing reads any more.
+        std::vector<std::span<const std::uint64_t>> parts;
+        std::vector<bool> covered(vars.size(), false);
+        for (const std::vector<std::uint32_t>& group : components_of(ws, next)) {
+            for (std::uint32_t r : group)
+                for (slot_id s : ws.residuals[r].support)
+                    covered[static_cast<std::size_t>(std::lower_bound(vars.begin(), vars.end(), s) - vars.begin())] = true;
+            const std::vector<std::uint64_t>& sub = solutions_of(ws, slots, group);
+            if (sub.empty()) return;
+            parts.push_back(sub);
+        }
+        for (std::size_t k = 0; k < vars.size(); ++k)
+            if (!covered[k] && vars[k] != v) parts.push_back(all_values(ws, static_cast<std::uint32_t>(free_index_of_slot_[vars[k]])));
+        std::vector<std::uint64_t> prefix(w, 0);
+        layout_.store(prefix, v % num_vars_, x);
+        append_product(parts, prefix, result);
+    };
+    auto narrow = [&](auto& self, std::int64_t lo, std::int64_t hi) -> void {
+        if (lo == hi) {
+            leaf(lo);
+            slots[v] = domain;
+            return;
+        }
+        if (interval{lo, hi} != domain) {
+            slots[v] = {lo, hi};
+            const bool refuted = std::any_of(touching.begin(), touching.end(),
+                                             [&](std::uint32_t r) { return ws.eval.evaluate(ws.residuals[r], slots) == bool_false; });
+            slots[v] = domain;
+            if (refuted) return;
+        }
+        const std::int64_t mid = lo + (hi - lo) / 2;
+        self(self, lo, mid);
+        self(self, mid + 1, hi);
+    };
+    narrow(narrow, domain.low, domain.high);
+    ws.cached_words += result.size();
+    return ws.component_solutions.emplace(ids, std::move(result)).first->second;
 }
 
 void section_solver::solve(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const {
@@ -303,7 +423,6 @@ void section_solver::solve_uncached(workspace& ws, std::span<interval> slots, st
     }
 
     // Solutions of each group; an unconstrained slot takes every value of its domain.
-    const std::uint32_t w = layout_.words;
     ws.parts.clear();
     for (std::size_t c = 0; c < ncomp; ++c) {
         const component& comp = ws.components[c];
@@ -311,37 +430,12 @@ void section_solver::solve_uncached(workspace& ws, std::span<interval> slots, st
             ws.parts.push_back(all_values(ws, static_cast<std::uint32_t>(free_index_of_slot_[comp.vars[0]])));
             continue;
         }
-        auto it = ws.component_solutions.find(comp.residuals);
-        if (it == ws.component_solutions.end()) {
-            std::vector<std::uint64_t> solutions;
-            solve_component(ws, slots, comp, solutions);
-            ws.cached_words += solutions.size();
-            it = ws.component_solutions.emplace(comp.residuals, std::move(solutions)).first;
-        }
-        if (it->second.empty()) return;
-        ws.parts.push_back(it->second);
+        const std::vector<std::uint64_t>& solutions = solutions_of(ws, slots, comp.residuals);
+        if (solutions.empty()) return;
+        ws.parts.push_back(solutions);
     }
-
-    // The product, first group varying slowest.
-    if (nfree == 0) {
-        out.insert(out.end(), w, 0);
-        return;
-    }
-    ws.combined.assign(w * (ncomp + 1), 0);
-    auto product = [&](auto& self, std::size_t c) -> void {
-        std::uint64_t* acc = ws.combined.data() + c * w;
-        if (c == ncomp) {
-            out.insert(out.end(), acc, acc + w);
-            return;
-        }
-        const std::span<const std::uint64_t> part = ws.parts[c];
-        std::uint64_t* next = acc + w;
-        for (std::size_t at = 0; at < part.size(); at += w) {
-            for (std::uint32_t k = 0; k < w; ++k) next[k] = acc[k] | part[at + k];
-            self(self, c + 1);
-        }
-    };
-    product(product, 0);
+    const std::vector<std::uint64_t> nothing(layout_.words, 0);
+    append_product(ws.parts, nothing, out);
 }
 
 }  // namespace gr1x::detail

@@ -113,7 +113,6 @@ public:
         std::vector<std::int32_t> component_of_root;
         std::vector<component> components;
         std::vector<std::span<const std::uint64_t>> parts;
-        std::vector<std::uint64_t> combined;
     };
     std::unique_ptr<workspace> make_workspace() const;
 
@@ -136,8 +135,13 @@ private:
     void unite(const workspace& ws, std::span<const std::uint32_t> residuals, std::vector<std::uint32_t>& parent) const;
     static std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t x);
     void solve_uncached(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const;
-    void solve_component(workspace& ws, std::span<interval> slots, const component& comp,
-                         std::vector<std::uint64_t>& solutions) const;
+    const std::vector<std::uint64_t>& solutions_of(workspace& ws, std::span<interval> slots,
+                                                   const std::vector<std::uint32_t>& ids) const;
+    void search(workspace& ws, std::span<interval> slots, const std::vector<slot_id>& vars,
+                const std::vector<std::uint32_t>& ids, std::vector<std::uint64_t>& solutions) const;
+    std::vector<std::vector<std::uint32_t>> components_of(const workspace& ws, const std::vector<std::uint32_t>& ids) const;
+    void append_product(std::span<const std::span<const std::uint64_t>> parts, std::span<const std::uint64_t> prefix,
+                        std::vector<std::uint64_t>& out) const;
     std::span<const std::uint64_t> all_values(workspace& ws, std::uint32_t free_index) const;
 
     std::vector<conjunct_info> conjuncts_;

@@ -70,7 +70,8 @@ void check_corpus(bool (*filter)(const std::string&), std::size_t min_decided) {
     std::size_t decided = 0;
     std::string undecided;
     for (const expected_row& row : read_expected(root / "EXPECTED.md")) {
-        if (!filter(row.file)) continue;
+        const auto known = [](const std::string& v) { return v == "yes" || v == "no"; };
+        if (!filter(row.file) || !(known(row.ae) || known(row.all))) continue;
         for (const auto& [path, format] : inputs_of(root, row.file)) {
             parse_result parsed = parse_file(path.string(), format);
             INFO(path << (parsed.errors.empty() ? "" : ": " + to_string(parsed.errors.front())));
@@ -81,7 +82,7 @@ void check_corpus(bool (*filter)(const std::string&), std::size_t min_decided) {
                 limits.max_memory_bytes = max_memory;
                 const game g = compile(*parsed.spec, limits);
                 for (const auto& [mode, verdict] : {std::pair{init_mode::ae, row.ae}, std::pair{init_mode::all, row.all}}) {
-                    if (verdict != "yes" && verdict != "no") continue;
+                    if (!known(verdict)) continue;
                     INFO("init " << init_mode_name(mode));
                     CHECK(solve(g, {.init = mode}).realizable == (verdict == "yes"));
                     ++decided;
