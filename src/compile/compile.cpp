@@ -147,9 +147,8 @@ struct expansion {
 // Per-thread successor enumeration.
 class expander {
 public:
-    expander(const compiled_spec& c, const detail::state_table& table)
+    explicit expander(const compiled_spec& c)
         : c_(c),
-          table_(table),
           slots_(c.domains),
           env_ws_(c.env_trans->make_workspace()),
           sys_ws_(c.sys_trans->make_workspace()) {}
@@ -176,7 +175,7 @@ public:
                 for (std::size_t r = 0; r < replies_.size(); r += w) {
                     const std::size_t at = e.targets.size();
                     for (std::uint32_t i = 0; i < w; ++i) e.targets.push_back((x[i] | replies_[r + i]) & c_.stored_mask[i]);
-                    e.target_hashes.push_back(table_.hash(std::span(e.targets).subspan(at, w)));
+                    e.target_hashes.push_back(detail::hash_state(std::span(e.targets).subspan(at, w)));
                     if (!choice_goals_.empty()) record_step_goals(e, std::span(replies_.data() + r, w));
                 }
                 c_.forget(slots_, c_.n, c_.inputs);
@@ -201,7 +200,6 @@ private:
     }
 
     const compiled_spec& c_;
-    const detail::state_table& table_;  // only its hash function, which reads no table state
     std::vector<interval> slots_;
     std::unique_ptr<section_solver::workspace> env_ws_, sys_ws_;
     detail::evaluator eval_;
@@ -219,7 +217,7 @@ std::uint64_t physical_memory() {
 class builder {
 public:
     builder(const spec& s, const compile_options& o)
-        : c_(s, o.drop_unread_variables), options_(o), table_(c_.layout.words), experts_([this] { return expander(c_, table_); }) {
+        : c_(s, o.drop_unread_variables), options_(o), table_(c_.layout.words), experts_([this] { return expander(c_); }) {
         memory_limit_ = o.max_memory_bytes ? o.max_memory_bytes : physical_memory() / 4 * 3;
         parts_.layout = c_.layout;
         parts_.choice_begin = {0};
@@ -267,7 +265,7 @@ private:
         }
     }
 
-    node_id insert(std::span<const std::uint64_t> state) { return insert(state, table_.hash(state)); }
+    node_id insert(std::span<const std::uint64_t> state) { return insert(state, detail::hash_state(state)); }
     node_id insert(std::span<const std::uint64_t> state, std::uint64_t hash) {
         const node_id id = table_.insert(state, hash);
         if (options_.max_states != 0 && table_.size() > options_.max_states)

@@ -1,8 +1,7 @@
 #include "compile/enumerator.hpp"
 
-#include <gr1x/error.hpp>
-
 #include <algorithm>
+#include <iterator>
 #include <numeric>
 
 namespace gr1x::detail {
@@ -95,13 +94,11 @@ std::uint32_t section_solver::find(std::vector<std::uint32_t>& parent, std::uint
 
 section_solver::section_solver(std::vector<program> conjuncts, std::vector<slot_id> free_slots,
                                const std::vector<slot_id>& late_slots, const state_layout& layout)
-    : answer_key_({}, layout),
-      free_slots_(std::move(free_slots)),
+    : free_slots_(std::move(free_slots)),
       layout_(layout),
       num_vars_(static_cast<std::uint32_t>(layout.variables.size())) {
     free_index_of_slot_.assign(2 * std::size_t{num_vars_}, -1);
     for (std::size_t k = 0; k < free_slots_.size(); ++k) free_index_of_slot_[free_slots_[k]] = static_cast<std::int32_t>(k);
-    std::vector<slot_id> all_known;
     for (program& p : conjuncts) {
         std::vector<slot_id> known;
         for (slot_id s : p.support)
@@ -110,21 +107,16 @@ section_solver::section_solver(std::vector<program> conjuncts, std::vector<slot_
             return std::find(late_slots.begin(), late_slots.end(), s) != late_slots.end();
         });
         (late ? late_ : early_).push_back(static_cast<std::uint32_t>(conjuncts_.size()));
-        all_known.insert(all_known.end(), known.begin(), known.end());
         conjuncts_.push_back({std::move(p), key_layout(known, layout_), late});
     }
-    std::sort(all_known.begin(), all_known.end());
-    all_known.erase(std::unique(all_known.begin(), all_known.end()), all_known.end());
-    answer_key_ = key_layout(all_known, layout_);
 }
 
 std::unique_ptr<section_solver::workspace> section_solver::make_workspace() const {
     auto ws = std::make_unique<workspace>();
     for (const conjunct_info& c : conjuncts_) ws->by_known_values.emplace_back(c.key.bits());
     ws->domain_values.resize(free_slots_.size());
-    ws->union_find.resize(free_slots_.size());
-    ws->early_union_find.resize(free_slots_.size());
-    ws->component_of_root.resize(free_slots_.size());
+    ws->slot_holder.assign(2 * std::size_t{num_vars_}, -1);
+    ws->slot_read.assign(2 * std::size_t{num_vars_}, 0);
     return ws;
 }
 
@@ -141,18 +133,6 @@ std::uint32_t section_solver::residual_of(workspace& ws, std::uint32_t c, std::s
     return id;
 }
 
-// Joins, in `parent`, the free slots that one of `residuals` reads together.
-void section_solver::unite(const workspace& ws, std::span<const std::uint32_t> residuals,
-                           std::vector<std::uint32_t>& parent) const {
-    for (std::uint32_t r : residuals) {
-        const std::vector<slot_id>& support = ws.residuals[r].support;
-        for (slot_id s : support)
-            if (free_index_of_slot_[s] < 0) throw internal_error("a residual reads a slot that is neither known nor free");
-        const std::uint32_t first = find(parent, static_cast<std::uint32_t>(free_index_of_slot_[support[0]]));
-        for (slot_id s : support) parent[find(parent, static_cast<std::uint32_t>(free_index_of_slot_[s]))] = first;
-    }
-}
-
 void section_solver::prepare(workspace& ws, std::span<const interval> slots) const {
     ws.trim();
     ws.early_false = false;
@@ -162,11 +142,6 @@ void section_solver::prepare(workspace& ws, std::span<const interval> slots) con
         if (r == residual_false) ws.early_false = true;
         if (r != residual_true) ws.early_active.push_back(r);
     }
-    std::sort(ws.early_active.begin(), ws.early_active.end());
-    ws.early_active.erase(std::unique(ws.early_active.begin(), ws.early_active.end()), ws.early_active.end());
-    if (ws.early_false) return;
-    std::iota(ws.early_union_find.begin(), ws.early_union_find.end(), 0U);
-    unite(ws, ws.early_active, ws.early_union_find);
 }
 
 std::span<const std::uint64_t> section_solver::all_values(workspace& ws, std::uint32_t free_index) const {
@@ -248,30 +223,57 @@ void section_solver::search(workspace& ws, std::span<interval> slots, const std:
     slots[vars[0]] = domain[0];
 }
 
-// Groups residuals that (transitively) share a free slot.
-std::vector<std::vector<std::uint32_t>> section_solver::components_of(const workspace& ws,
-                                                                      const std::vector<std::uint32_t>& ids) const {
+// Splits `ids` into groups of residuals that (transitively) share a slot, in the order of
+// their first member.
+void section_solver::group(workspace& ws, const std::vector<std::uint32_t>& ids,
+                           std::vector<std::vector<std::uint32_t>>& groups) const {
     std::vector<std::uint32_t> parent(ids.size());
     std::iota(parent.begin(), parent.end(), 0U);
-    std::vector<std::int64_t> holder(2 * std::size_t{num_vars_}, -1);  // per slot: a residual that reads it
     for (std::uint32_t r = 0; r < ids.size(); ++r)
         for (slot_id s : ws.residuals[ids[r]].support) {
-            if (holder[s] < 0)
-                holder[s] = r;
+            std::int32_t& holder = ws.slot_holder[s];
+            if (holder < 0)
+                holder = static_cast<std::int32_t>(r);
             else
-                parent[find(parent, r)] = find(parent, static_cast<std::uint32_t>(holder[s]));
+                parent[find(parent, r)] = find(parent, static_cast<std::uint32_t>(holder));
         }
-    std::vector<std::vector<std::uint32_t>> groups;
-    std::vector<std::int64_t> group_of(ids.size(), -1);
+    std::size_t count = 0;
+    std::vector<std::int32_t> group_of(ids.size(), -1);
     for (std::uint32_t r = 0; r < ids.size(); ++r) {
+        for (slot_id s : ws.residuals[ids[r]].support) ws.slot_holder[s] = -1;
         const std::uint32_t root = find(parent, r);
         if (group_of[root] < 0) {
-            group_of[root] = static_cast<std::int64_t>(groups.size());
-            groups.emplace_back();
+            group_of[root] = static_cast<std::int32_t>(count++);
+            if (groups.size() < count) groups.emplace_back();
+            groups[count - 1].clear();
         }
         groups[static_cast<std::size_t>(group_of[root])].push_back(ids[r]);
     }
-    return groups;
+    groups.resize(count);
+}
+
+// The parts whose product is the solution set of `ids` over the slots `in_play`: the
+// solutions of each group of residuals, then every value of each slot that none of them
+// reads. False when some group has no solution.
+bool section_solver::collect_parts(workspace& ws, std::span<interval> slots, const std::vector<std::uint32_t>& ids,
+                                   const std::vector<slot_id>& in_play, std::vector<std::vector<std::uint32_t>>& groups,
+                                   std::vector<std::span<const std::uint64_t>>& parts) const {
+    // The unread slots first: the scratch marks must be clear again before the recursion.
+    for (std::uint32_t r : ids)
+        for (slot_id s : ws.residuals[r].support) ws.slot_read[s] = 1;
+    std::vector<slot_id> unread;
+    for (slot_id s : in_play)
+        if (!ws.slot_read[s]) unread.push_back(s);
+    for (std::uint32_t r : ids)
+        for (slot_id s : ws.residuals[r].support) ws.slot_read[s] = 0;
+    group(ws, ids, groups);
+    for (const std::vector<std::uint32_t>& members : groups) {
+        const std::vector<std::uint64_t>& solutions = solutions_of(ws, slots, members);
+        if (solutions.empty()) return false;
+        parts.push_back(solutions);
+    }
+    for (slot_id s : unread) parts.push_back(all_values(ws, static_cast<std::uint32_t>(free_index_of_slot_[s])));
+    return true;
 }
 
 // The solutions of the free slots that the residuals `ids` read (sorted, distinct, connected
@@ -311,6 +313,8 @@ const std::vector<std::uint64_t>& section_solver::solutions_of(workspace& ws, st
                       })->a;
     std::vector<std::uint32_t> touching, rest;
     for (std::uint32_t r : ids) (reads(r, v) ? touching : rest).push_back(r);
+    std::vector<slot_id> others;
+    std::copy_if(vars.begin(), vars.end(), std::back_inserter(others), [&](slot_id s) { return s != v; });
 
     const std::uint32_t w = layout_.words;
     const interval domain = slots[v];
@@ -328,17 +332,8 @@ const std::vector<std::uint64_t>& section_solver::solutions_of(workspace& ws, st
         next.erase(std::unique(next.begin(), next.end()), next.end());
         // The other slots: groups of the specialized residuals, and slots nothing reads any more.
         std::vector<std::span<const std::uint64_t>> parts;
-        std::vector<bool> covered(vars.size(), false);
-        for (const std::vector<std::uint32_t>& group : components_of(ws, next)) {
-            for (std::uint32_t r : group)
-                for (slot_id s : ws.residuals[r].support)
-                    covered[static_cast<std::size_t>(std::lower_bound(vars.begin(), vars.end(), s) - vars.begin())] = true;
-            const std::vector<std::uint64_t>& sub = solutions_of(ws, slots, group);
-            if (sub.empty()) return;
-            parts.push_back(sub);
-        }
-        for (std::size_t k = 0; k < vars.size(); ++k)
-            if (!covered[k] && vars[k] != v) parts.push_back(all_values(ws, static_cast<std::uint32_t>(free_index_of_slot_[vars[k]])));
+        std::vector<std::vector<std::uint32_t>> groups;
+        if (!collect_parts(ws, slots, next, others, groups, parts)) return;
         std::vector<std::uint64_t> prefix(w, 0);
         layout_.store(prefix, v % num_vars_, x);
         append_product(parts, prefix, result);
@@ -367,75 +362,35 @@ const std::vector<std::uint64_t>& section_solver::solutions_of(workspace& ws, st
 
 void section_solver::solve(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const {
     if (ws.early_false) return;
-    if (!answer_key_.fits() || !ws.answers_on) {
-        solve_uncached(ws, slots, out);
-        return;
-    }
-    const std::uint64_t key = answer_key_.key(slots);
-    if (auto it = ws.answers.find(key); it != ws.answers.end()) {
-        ++ws.answer_hits;
-        out.insert(out.end(), it->second.begin(), it->second.end());
-        return;
-    }
-    const std::size_t first = out.size();
-    solve_uncached(ws, slots, out);
-    ws.answers.emplace(key, std::vector<std::uint64_t>(out.begin() + static_cast<std::ptrdiff_t>(first), out.end()));
-    ws.cached_words += out.size() - first;
-    if (++ws.answer_misses == answer_trial && ws.answer_hits < ws.answer_misses) {
-        ws.answers_on = false;
-        ws.answers.clear();
-    }
-}
-
-void section_solver::solve_uncached(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const {
     ws.active.assign(ws.early_active.begin(), ws.early_active.end());
-    const std::size_t early_count = ws.active.size();
     for (std::uint32_t c : late_) {
         const std::uint32_t r = residual_of(ws, c, slots);
         if (r == residual_false) return;
         if (r != residual_true) ws.active.push_back(r);
     }
-    ws.union_find.assign(ws.early_union_find.begin(), ws.early_union_find.end());
-    if (ws.active.size() > early_count) {
-        unite(ws, std::span(ws.active).subspan(early_count), ws.union_find);
-        std::sort(ws.active.begin(), ws.active.end());
-        ws.active.erase(std::unique(ws.active.begin(), ws.active.end()), ws.active.end());
-    }
-
-    // Free slots that share a residual belong to one group.
-    const std::uint32_t nfree = static_cast<std::uint32_t>(free_slots_.size());
-    std::fill(ws.component_of_root.begin(), ws.component_of_root.end(), -1);
-    std::size_t ncomp = 0;
-    for (std::uint32_t k = 0; k < nfree; ++k) {
-        const std::uint32_t root = find(ws.union_find, k);
-        if (ws.component_of_root[root] < 0) {
-            ws.component_of_root[root] = static_cast<std::int32_t>(ncomp);
-            if (ws.components.size() <= ncomp) ws.components.emplace_back();
-            ws.components[ncomp].vars.clear();
-            ws.components[ncomp].residuals.clear();
-            ++ncomp;
+    std::sort(ws.active.begin(), ws.active.end());
+    ws.active.erase(std::unique(ws.active.begin(), ws.active.end()), ws.active.end());
+    // The residuals determine the answer; many calls meet the same ones.
+    if (ws.answers_on) {
+        if (auto it = ws.answers.find(ws.active); it != ws.answers.end()) {
+            ++ws.answer_hits;
+            out.insert(out.end(), it->second.begin(), it->second.end());
+            return;
         }
-        ws.components[static_cast<std::size_t>(ws.component_of_root[root])].vars.push_back(free_slots_[k]);
     }
-    for (std::uint32_t r : ws.active) {
-        const std::uint32_t root = find(ws.union_find, static_cast<std::uint32_t>(free_index_of_slot_[ws.residuals[r].support[0]]));
-        ws.components[static_cast<std::size_t>(ws.component_of_root[root])].residuals.push_back(r);
-    }
-
-    // Solutions of each group; an unconstrained slot takes every value of its domain.
+    const std::size_t first = out.size();
     ws.parts.clear();
-    for (std::size_t c = 0; c < ncomp; ++c) {
-        const component& comp = ws.components[c];
-        if (comp.residuals.empty()) {
-            ws.parts.push_back(all_values(ws, static_cast<std::uint32_t>(free_index_of_slot_[comp.vars[0]])));
-            continue;
-        }
-        const std::vector<std::uint64_t>& solutions = solutions_of(ws, slots, comp.residuals);
-        if (solutions.empty()) return;
-        ws.parts.push_back(solutions);
+    if (collect_parts(ws, slots, ws.active, free_slots_, ws.groups, ws.parts)) {
+        const std::vector<std::uint64_t> nothing(layout_.words, 0);
+        append_product(ws.parts, nothing, out);
     }
-    const std::vector<std::uint64_t> nothing(layout_.words, 0);
-    append_product(ws.parts, nothing, out);
+    if (!ws.answers_on) return;
+    ws.answers.emplace(ws.active, std::vector<std::uint64_t>(out.begin() + static_cast<std::ptrdiff_t>(first), out.end()));
+    ws.cached_words += out.size() - first;
+    if (++ws.answer_misses == answer_trial && ws.answer_hits < ws.answer_misses) {
+        ws.answers_on = false;
+        ws.answers.clear();
+    }
 }
 
 }  // namespace gr1x::detail

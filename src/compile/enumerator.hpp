@@ -6,10 +6,9 @@
 // Every conjunct is specialized to the known slots, the residual being looked up in a cache
 // keyed by the known values it reads. Conjuncts that read no "late" slot (for the replies:
 // no next input) are specialized once per state by prepare(), the others once per call of
-// solve(). The residuals fall apart into groups that share no free slot; each group is solved
-// separately (and cached by the set of its residuals) by assigning its slots one by one,
-// splitting integer domains in halves and pruning with interval evaluation. The solutions
-// are the product of the groups' solutions.
+// solve(). The answer for a set of residuals is cached. Otherwise the residuals fall apart
+// into groups that share no free slot; each group is solved separately and memoized (see
+// solutions_of), and the solutions are the product of the groups' solutions.
 
 #include "compile/program.hpp"
 
@@ -70,11 +69,6 @@ public:
     section_solver(std::vector<program> conjuncts, std::vector<slot_id> free_slots, const std::vector<slot_id>& late_slots,
                    const state_layout& layout);
 
-    struct component {
-        std::vector<slot_id> vars;             // free slots, ascending free index
-        std::vector<std::uint32_t> residuals;  // residual ids, sorted
-    };
-
     /// Caches and scratch space of one thread.
     class workspace {
     public:
@@ -94,24 +88,22 @@ public:
         std::unordered_map<std::vector<instruction>, std::uint32_t, code_hash> residual_ids;
         std::vector<residual_cache> by_known_values;  // per conjunct
         std::unordered_map<std::vector<std::uint32_t>, std::vector<std::uint64_t>, ids_hash> component_solutions;
-        // Whole answers keyed by every known value the section reads; switched off when it
-        // rarely hits (each call reads different values).
-        std::unordered_map<std::uint64_t, std::vector<std::uint64_t>> answers;
+        // Whole answers by the set of residuals they came from; switched off when it rarely hits.
+        std::unordered_map<std::vector<std::uint32_t>, std::vector<std::uint64_t>, ids_hash> answers;
         std::size_t answer_hits = 0, answer_misses = 0;
         bool answers_on = true;
         std::vector<std::vector<std::uint64_t>> domain_values;  // per free slot, built on first use
         std::size_t cached_words = 0;
 
-        // What prepare() found: the residuals of the early conjuncts and their grouping.
+        // What prepare() found: the residuals of the early conjuncts.
         bool early_false = false;
         std::vector<std::uint32_t> early_active;
-        std::vector<std::uint32_t> early_union_find;
 
         // Scratch reused across calls.
         std::vector<std::uint32_t> active;
-        std::vector<std::uint32_t> union_find;
-        std::vector<std::int32_t> component_of_root;
-        std::vector<component> components;
+        std::vector<std::int32_t> slot_holder;  // per slot, -1 between uses of group()
+        std::vector<std::uint8_t> slot_read;    // per slot, 0 between uses of collect_parts()
+        std::vector<std::vector<std::uint32_t>> groups;
         std::vector<std::span<const std::uint64_t>> parts;
     };
     std::unique_ptr<workspace> make_workspace() const;
@@ -132,21 +124,21 @@ private:
     };
 
     std::uint32_t residual_of(workspace& ws, std::uint32_t c, std::span<const interval> slots) const;
-    void unite(const workspace& ws, std::span<const std::uint32_t> residuals, std::vector<std::uint32_t>& parent) const;
     static std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t x);
-    void solve_uncached(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const;
     const std::vector<std::uint64_t>& solutions_of(workspace& ws, std::span<interval> slots,
                                                    const std::vector<std::uint32_t>& ids) const;
     void search(workspace& ws, std::span<interval> slots, const std::vector<slot_id>& vars,
                 const std::vector<std::uint32_t>& ids, std::vector<std::uint64_t>& solutions) const;
-    std::vector<std::vector<std::uint32_t>> components_of(const workspace& ws, const std::vector<std::uint32_t>& ids) const;
+    void group(workspace& ws, const std::vector<std::uint32_t>& ids, std::vector<std::vector<std::uint32_t>>& groups) const;
+    bool collect_parts(workspace& ws, std::span<interval> slots, const std::vector<std::uint32_t>& ids,
+                       const std::vector<slot_id>& in_play, std::vector<std::vector<std::uint32_t>>& groups,
+                       std::vector<std::span<const std::uint64_t>>& parts) const;
     void append_product(std::span<const std::span<const std::uint64_t>> parts, std::span<const std::uint64_t> prefix,
                         std::vector<std::uint64_t>& out) const;
     std::span<const std::uint64_t> all_values(workspace& ws, std::uint32_t free_index) const;
 
     std::vector<conjunct_info> conjuncts_;
     std::vector<std::uint32_t> early_, late_;  // conjunct indices
-    key_layout answer_key_;                    // every known slot some conjunct reads
     std::vector<slot_id> free_slots_;
     std::vector<std::int32_t> free_index_of_slot_;  // -1 when not free
     const state_layout& layout_;

@@ -9,19 +9,28 @@
 
 namespace gr1x::detail {
 
+/// The hash the state table uses for a packed state; pure, so workers can compute it ahead.
+inline std::uint64_t hash_state(std::span<const std::uint64_t> state) {
+    std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+    for (std::uint64_t word : state) {
+        h ^= word + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+        h ^= h >> 31;
+        h *= 0xbf58476d1ce4e5b9ULL;
+        h ^= h >> 29;
+    }
+    return h;
+}
+
 class state_table {
 public:
     explicit state_table(std::uint32_t words) : words_(words), slots_(1024, 0) {}
 
     std::uint32_t size() const { return count_; }
 
-    /// The hash insert() uses; pure, so workers can compute it ahead.
-    std::uint64_t hash(std::span<const std::uint64_t> state) const { return hash(state.data()); }
-
     /// Starts loading the slot where a state with hash `h` would be found.
     void prefetch(std::uint64_t h) const { __builtin_prefetch(&slots_[h & (slots_.size() - 1)]); }
 
-    /// The id of `state`, whose hash is `h`, adding it when new.
+    /// The id of `state`, whose hash_state() is `h`, adding it when new.
     std::uint32_t insert(std::span<const std::uint64_t> state, std::uint64_t h) {
         if (2 * (std::uint64_t{count_} + 1) > slots_.size()) grow();
         const std::uint64_t tag = h & ~std::uint64_t{0xffffffff};
@@ -58,17 +67,6 @@ private:
         return words_ == 1 ? *a == *b : std::memcmp(a, b, words_ * sizeof(std::uint64_t)) == 0;
     }
 
-    std::uint64_t hash(const std::uint64_t* s) const {
-        std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-        for (std::uint32_t k = 0; k < words_; ++k) {
-            h ^= s[k] + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-            h ^= h >> 31;
-            h *= 0xbf58476d1ce4e5b9ULL;
-            h ^= h >> 29;
-        }
-        return h;
-    }
-
     void grow() {
         std::vector<std::uint64_t> old(slots_.size() * 2, 0);
         old.swap(slots_);
@@ -76,7 +74,7 @@ private:
         for (std::uint64_t slot : old) {
             if (slot == 0) continue;
             const std::uint32_t id = static_cast<std::uint32_t>(slot) - 1;
-            std::size_t i = hash(states_.data() + std::size_t{id} * words_) & mask;
+            std::size_t i = hash_state({states_.data() + std::size_t{id} * words_, words_}) & mask;
             while (slots_[i] != 0) i = (i + 1) & mask;
             slots_[i] = slot;
         }
