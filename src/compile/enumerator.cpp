@@ -185,12 +185,13 @@ void section_solver::append_product(std::span<const std::span<const std::uint64_
 void section_solver::search(workspace& ws, std::span<interval> slots, const std::vector<slot_id>& vars,
                             const std::vector<std::uint32_t>& ids, std::vector<std::uint64_t>& solutions) const {
     const std::size_t n = vars.size();
-    // touching[k]: the residuals that read vars[k].
-    std::vector<std::vector<const program*>> touching(n);
+    // deciding[k]: the residuals whose last slot is vars[k]. Checking a residual only once all
+    // its slots are narrowed costs less than it loses: with few open bits, pruning earlier on
+    // partly known values rarely decides anything.
+    std::vector<std::vector<const program*>> deciding(n);
     for (std::uint32_t r : ids)
         for (std::size_t k = 0; k < n; ++k)
-            if (std::binary_search(ws.residuals[r].support.begin(), ws.residuals[r].support.end(), vars[k]))
-                touching[k].push_back(&ws.residuals[r]);
+            if (ws.residuals[r].support.back() == vars[k]) deciding[k].push_back(&ws.residuals[r]);
     std::vector<interval> domain(n);
     for (std::size_t k = 0; k < n; ++k) domain[k] = slots[vars[k]];
     const std::uint32_t w = layout_.words;
@@ -204,7 +205,7 @@ void section_solver::search(workspace& ws, std::span<interval> slots, const std:
         }
         slots[vars[k]] = {lo, hi};
         if (interval{lo, hi} != domain[k])
-            for (const program* p : touching[k])
+            for (const program* p : deciding[k])
                 if (ws.eval.evaluate(*p, slots) == bool_false) return;
         if (lo < hi) {
             const std::int64_t mid = lo + (hi - lo) / 2;
