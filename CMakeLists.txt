@@ -13,6 +13,7 @@ endif()
 
 find_package(Boost 1.74 REQUIRED)
 find_package(TBB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -40,17 +41,24 @@ add_library(gr1x_lib
   src/parse/structuredslugs.cpp
   src/compile/program.cpp
   src/compile/enumerator.cpp
+  src/compile/compiled_spec.cpp
   src/compile/compile.cpp
+  src/compile/stepper.cpp
   src/game/game.cpp
   src/solve/attractor.cpp
   src/solve/solve.cpp
+  src/strategy/strategy.cpp
+  src/strategy/strategy_io.cpp
+  src/verify/verify.cpp
 )
 add_library(gr1x::gr1x ALIAS gr1x_lib)
 target_compile_features(gr1x_lib PUBLIC cxx_std_20)
 target_include_directories(gr1x_lib
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(gr1x_lib PUBLIC Boost::boost TBB::tbb PRIVATE $<BUILD_INTERFACE:gr1x_build_flags>)
+# nlohmann_json is header-only and used only inside the library, so consumers need not find it.
+target_link_libraries(gr1x_lib PUBLIC Boost::boost TBB::tbb
+                               PRIVATE $<BUILD_INTERFACE:gr1x_build_flags> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_sources(gr1x_lib PUBLIC FILE_SET HEADERS BASE_DIRS include FILES
   include/gr1x/gr1x.hpp
   include/gr1x/error.hpp
@@ -61,7 +69,11 @@ target_sources(gr1x_lib PUBLIC FILE_SET HEADERS BASE_DIRS include FILES
   include/gr1x/state_set.hpp
   include/gr1x/game.hpp
   include/gr1x/compile.hpp
+  include/gr1x/stepper.hpp
   include/gr1x/solve.hpp
+  include/gr1x/strategy.hpp
+  include/gr1x/strategy_io.hpp
+  include/gr1x/verify.hpp
 )
 # The library is gr1x::gr1x (libgr1x); the plain name `gr1x` is the command-line tool.
 set_target_properties(gr1x_lib PROPERTIES OUTPUT_NAME gr1x EXPORT_NAME gr1x VERSION ${PROJECT_VERSION}

@@ -17,3 +17,7 @@ endif()
 # attractor_bench: the solver alone on large synthetic games built through gr1x::game_parts.
 add_executable(attractor_bench attractor_bench.cpp)
 target_link_libraries(attractor_bench PRIVATE gr1x::gr1x CLI11::CLI11 fmt::fmt TBB::tbb gr1x_build_flags)
+
+# machine_bench: strategy / counterstrategy extraction time and size against game size.
+add_executable(machine_bench machine_bench.cpp)
+target_link_libraries(machine_bench PRIVATE gr1x::gr1x CLI11::CLI11 fmt::fmt gr1x_build_flags)

@@ -3,6 +3,8 @@
 // wall time, throughput and peak memory. With --expected it compares against the verdicts and
 // run times of slugs listed in a corpus' EXPECTED.md. See bench/README.md.
 
+#include "spec_files.hpp"
+
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
@@ -39,6 +41,9 @@
 #endif
 
 namespace fs = std::filesystem;
+using gr1x::bench::collect_specs;
+using gr1x::bench::spec_file;
+using gr1x::bench::usage_failure;
 
 namespace {
 
@@ -64,9 +69,6 @@ struct options {
     std::vector<std::string> inputs;
 };
 
-struct usage_failure {
-    std::string message;
-};
 
 bool all_digits(std::string_view s) {
     return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
@@ -106,44 +108,6 @@ void add_options(CLI::App& app, options& o) {
     app.add_option("FILE_OR_DIR", o.inputs,
                    "spec files, or directories searched recursively for *.slugsin and *.structuredslugs")
         ->required();
-}
-
-// ---------------------------------------------------------------------------------------
-// The specs to run.
-
-struct spec_file {
-    fs::path path;
-    std::string shown;  ///< relative to the directory given on the command line
-};
-
-bool is_spec_name(const fs::path& p) {
-    const fs::path ext = p.extension();
-    return ext == ".slugsin" || ext == ".structuredslugs";
-}
-
-std::vector<spec_file> collect_specs(const std::vector<std::string>& inputs) {
-    std::vector<spec_file> specs;
-    for (const std::string& input : inputs) {
-        const fs::path root(input);
-        std::error_code ec;
-        if (fs::is_directory(root, ec)) {
-            std::vector<spec_file> found;
-            for (auto it = fs::recursive_directory_iterator(root, fs::directory_options::follow_directory_symlink, ec);
-                 !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-                if (it->is_regular_file(ec) && is_spec_name(it->path()))
-                    found.push_back({it->path(), it->path().lexically_relative(root).generic_string()});
-            }
-            if (ec) throw usage_failure{fmt::format("cannot read directory '{}': {}", input, ec.message())};
-            std::sort(found.begin(), found.end(),
-                      [](const spec_file& a, const spec_file& b) { return a.shown < b.shown; });
-            specs.insert(specs.end(), found.begin(), found.end());
-        } else if (fs::is_regular_file(root, ec)) {
-            specs.push_back({root, root.generic_string()});
-        } else {
-            throw usage_failure{fmt::format("no such file or directory: '{}'", input)};
-        }
-    }
-    return specs;
 }
 
 // ---------------------------------------------------------------------------------------

@@ -17,8 +17,10 @@ add_executable(gr1x_tests
   unit/compile_test.cpp
   unit/solve_test.cpp
   unit/random_differential_test.cpp
+  unit/strategy_test.cpp
   unit/corpus_test.cpp
   cli/cli_test.cpp
+  cli/machines_cli_test.cpp
 )
 target_include_directories(gr1x_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gr1x_tests PRIVATE gr1x::gr1x Catch2::Catch2 nlohmann_json::nlohmann_json gr1x_build_flags)

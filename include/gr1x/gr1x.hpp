@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// Umbrella header: the whole pipeline parse -> spec IR -> compile -> game -> solve.
+/// Umbrella header: the whole pipeline parse -> spec IR -> compile -> game -> solve ->
+/// strategy / counterstrategy -> verify.
 ///
 ///     auto parsed = gr1x::parse_file("arbiter.structuredslugs", gr1x::input_format::structuredslugs);
 ///     if (!parsed.spec) { for (auto& d : parsed.errors) std::cerr << gr1x::to_string(d) << '\n'; }
@@ -16,3 +17,7 @@
 #include <gr1x/solve.hpp>
 #include <gr1x/spec.hpp>
 #include <gr1x/state_set.hpp>
+#include <gr1x/stepper.hpp>
+#include <gr1x/strategy.hpp>
+#include <gr1x/strategy_io.hpp>
+#include <gr1x/verify.hpp>

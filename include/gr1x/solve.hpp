@@ -41,6 +41,9 @@ struct solve_options {
     bool stop_early = true;
     /// Keep the per-goal ranks strategy extraction needs (8 bytes per state and system goal).
     bool record_ranks = true;
+    /// Keep what counterstrategy extraction needs (see counter_data). The system goals are
+    /// then solved one after the other, to bound the memory this takes.
+    bool record_counter_data = false;
     /// Called on the calling thread after each outer iteration.
     std::function<void(const solve_progress&)> progress;
 };
@@ -57,6 +60,40 @@ struct goal_ranks {
     std::vector<std::uint32_t> assumption;
 };
 
+/// How the environment wins from each losing state, as the fixpoint found out: either it can
+/// force a deadlock of the system, or, from the outer iteration that removed the state, it can
+/// keep some system goal j from recurring while meeting every assumption.
+struct counter_data {
+    /// Per state: 0 when the environment can force a system deadlock from it (it is not
+    /// safe); k >= 1 when outer iteration k removed it from Z; no_rank when it is not known
+    /// to lose (winning, or the solver stopped early before removing it).
+    std::vector<std::uint32_t> removed_at;
+    /// Per state not safe: the round of the deadlock attractor that reached it (0: some move
+    /// of the environment leaves the system without reply); no_rank for safe states.
+    std::vector<std::uint32_t> deadlock_level;
+    /// The environment goals not met by every step, in index order; the levels below are
+    /// given for these only (an assumption every step meets needs no serving).
+    std::vector<std::uint32_t> assumptions;
+    /// For each state s removed at iteration k and each system goal j whose least fixpoint
+    /// of that iteration did not contain s: the levels of s, one per entry of `assumptions`,
+    /// in the environment's attractor to that assumption inside Z minus the fixpoint.
+    struct block {
+        node_id state;
+        std::uint32_t goal;
+        std::uint32_t first_level;  ///< index into `levels`
+        friend bool operator<(const block& a, const block& b) {
+            return a.state != b.state ? a.state < b.state : a.goal < b.goal;
+        }
+    };
+    std::vector<block> blocks;  ///< sorted by (state, goal)
+    std::vector<std::uint32_t> levels;
+
+    /// The block of state s for goal j, or nullptr.
+    const block* find(node_id s, std::uint32_t j) const;
+    /// The first goal that s has a block for, or nullptr.
+    const block* first(node_id s) const;
+};
+
 struct solve_result {
     bool realizable = false;
     /// The fixpoint ran to the end, so `winning` and `ranks` are exact. False when the solver
@@ -65,6 +102,7 @@ struct solve_result {
     bit_set winning;  ///< states from which the system wins (exact when complete)
     bit_set safe;     ///< states from which the system can avoid deadlock forever
     std::vector<goal_ranks> ranks;  ///< per system goal; filled when complete, realizable and asked for
+    counter_data counter;           ///< filled when asked for and unrealizable
 
     std::uint32_t outer_iterations = 0;
     std::uint64_t edge_visits = 0;  ///< edges inspected by all attractor sweeps

@@ -27,6 +27,22 @@ public:
 
     std::uint32_t size() const { return count_; }
 
+    static constexpr std::uint32_t absent = ~std::uint32_t{0};
+
+    /// The id of `state`, or absent.
+    std::uint32_t find(std::span<const std::uint64_t> state) const {
+        const std::uint64_t h = hash_state(state);
+        const std::uint64_t tag = h & ~std::uint64_t{0xffffffff};
+        const std::size_t mask = slots_.size() - 1;
+        for (std::size_t i = h & mask;; i = (i + 1) & mask) {
+            const std::uint64_t slot = slots_[i];
+            if (slot == 0) return absent;
+            const std::uint32_t id = static_cast<std::uint32_t>(slot) - 1;
+            if ((slot & ~std::uint64_t{0xffffffff}) == tag && equal(states_.data() + std::size_t{id} * words_, state.data()))
+                return id;
+        }
+    }
+
     /// Starts loading the slot where a state with hash `h` would be found.
     void prefetch(std::uint64_t h) const { __builtin_prefetch(&slots_[h & (slots_.size() - 1)]); }
 

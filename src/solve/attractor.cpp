@@ -113,7 +113,7 @@ void scratch_pool::give_back(std::unique_ptr<sweep_scratch> s) {
     free_.push_back(std::move(s));
 }
 
-bit_set deadlock_losing(const game& g, sweep_scratch& scratch, sweep_stats& stats) {
+bit_set deadlock_losing(const game& g, std::vector<std::uint32_t>& level, sweep_scratch& scratch, sweep_stats& stats) {
     const node_id first_choice = g.num_states();
     bit_set lose(g.num_states());
     scratch.frontier.clear();
@@ -121,21 +121,27 @@ bit_set deadlock_losing(const game& g, sweep_scratch& scratch, sweep_stats& stat
         for (node_id c : g.choices(s)) {
             const auto replies = static_cast<std::uint32_t>(g.replies(c).size());
             scratch.counter[c - first_choice] = replies;
-            if (replies == 0 && sequential::claim(lose, s)) scratch.frontier.push_back(s);
+            if (replies == 0 && sequential::claim(lose, s)) {
+                scratch.frontier.push_back(s);
+                if (!level.empty()) level[s] = 0;
+            }
         }
-    sweep_levels(g, scratch, stats, [&](auto policy, node_id t, std::uint32_t, std::vector<node_id>& out) {
+    sweep_levels(g, scratch, stats, [&](auto policy, node_id t, std::uint32_t round, std::vector<node_id>& out) {
         using P = decltype(policy);
         for (node_id c : g.predecessors(t))
             if (P::decrement_to_zero(scratch.counter[c - first_choice])) {
                 const node_id s = g.owner(c);
-                if (P::claim(lose, s)) out.push_back(s);
+                if (!P::claim(lose, s)) continue;
+                if (!level.empty()) level[s] = round + 1;
+                out.push_back(s);
             }
     });
     return lose;
 }
 
 bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& z, const bit_set& good_choice,
-                        const bit_set& assumption, sweep_scratch& scratch, sweep_stats& stats) {
+                        const bit_set& assumption, std::vector<std::uint32_t>& level, sweep_scratch& scratch,
+                        sweep_stats& stats) {
     const node_id first_choice = g.num_states();
     bit_set trap(g.num_states());
     // A choice with a good reply never lets the environment win; the others count the replies
@@ -154,12 +160,13 @@ bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& z, co
             if (staying == 0) {
                 trap.insert(s);  // each task owns whole words of `trap`
                 seeds.push_back(s);
+                if (!level.empty()) level[s] = 0;
                 break;
             }
         }
         return visits;
     });
-    sweep_levels(g, scratch, stats, [&](auto policy, node_id t, std::uint32_t, std::vector<node_id>& out) {
+    sweep_levels(g, scratch, stats, [&](auto policy, node_id t, std::uint32_t round, std::vector<node_id>& out) {
         using P = decltype(policy);
         const auto choices = g.predecessors(t);
         const auto edges = g.predecessor_edges(t);
@@ -170,7 +177,9 @@ bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& z, co
             // decremented freely since the owner is checked before anything is claimed.
             if (!P::decrement_to_zero(scratch.counter[c - first_choice])) continue;
             const node_id s = g.owner(c);
-            if (open.contains(s) && P::claim(trap, s)) out.push_back(s);
+            if (!open.contains(s) || !P::claim(trap, s)) continue;
+            if (!level.empty()) level[s] = round + 1;
+            out.push_back(s);
         }
     });
     return trap;

@@ -58,16 +58,21 @@ struct sweep_stats {
 
 /// States from which the environment can force the system into a deadlock (a choice node
 /// without replies). Their complement is the safety-winning region νZ. cpre(Z).
-bit_set deadlock_losing(const game& g, sweep_scratch& scratch, sweep_stats& stats);
+/// level[s] = the round that reached s (0: a move without replies); an empty `level`
+/// records nothing.
+bit_set deadlock_losing(const game& g, std::vector<std::uint32_t>& level, sweep_scratch& scratch, sweep_stats& stats);
 
 /// For the states of `open` (= Z minus the states already known to reach goal j), the set C
 /// of states from which the environment wins the inner game of environment goal i:
 /// C = μC. { s | some choice c of s has no `good` reply and every reply of c either
 ///               satisfies `assumption`, or leaves Z, or enters C }.
 /// `good_choice` marks the choice nodes with a reply that reaches the goal or Y. The greatest
-/// fixpoint X_i of the GR(1) formula is open \ C.
+/// fixpoint X_i of the GR(1) formula is open \ C. level[s] = the round that reached s (0: the
+/// environment has a move all of whose replies satisfy the assumption or leave Z); an empty
+/// `level` records nothing.
 bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& z, const bit_set& good_choice,
-                        const bit_set& assumption, sweep_scratch& scratch, sweep_stats& stats);
+                        const bit_set& assumption, std::vector<std::uint32_t>& level, sweep_scratch& scratch,
+                        sweep_stats& stats);
 
 /// The system attractor inside Z to the reply edges in `goal` that end in Z:
 /// μY. cpre((goal ∧ Z') ∨ Y'). rank[s] = the level at which s joined (no_rank outside);

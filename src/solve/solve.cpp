@@ -26,8 +26,18 @@ public:
 
     solve_result run() {
         solve_result r;
+        const bool record = options_.record_counter_data;
+        counter_data& counter = r.counter;
+        if (record) {
+            counter.removed_at.assign(g_.num_states(), no_rank);
+            counter.deadlock_level.assign(g_.num_states(), no_rank);
+            counter.assumptions = assumptions_;
+            trap_levels_.assign(assumptions_.size(), std::vector<std::uint32_t>(g_.num_states(), no_rank));
+        }
+        const bit_set unsafe = detail::deadlock_losing(g_, counter.deadlock_level, *pool_.acquire(), stats_);
+        if (record) unsafe.for_each([&](std::size_t s) { counter.removed_at[s] = 0; });
         bit_set z(g_.num_states(), true);
-        z -= detail::deadlock_losing(g_, *pool_.acquire(), stats_);
+        z -= unsafe;
         r.safe = z;
         const std::size_t k = g_.goals(player::sys).size();
         // Empty rank vectors record nothing.
@@ -40,10 +50,20 @@ public:
         while (!(lost && options_.stop_early)) {
             ++r.outer_iterations;
             std::vector<bit_set> reach(k);
-            tbb::parallel_for(std::size_t{0}, k, [&](std::size_t j) { reach[j] = least_fixpoint(j, z, r.ranks[j]); });
+            auto goal = [&](std::size_t j) { reach[j] = least_fixpoint(j, z, r.ranks[j], record ? &counter : nullptr); };
+            if (record) {
+                for (std::size_t j = 0; j < k; ++j) goal(j);  // one at a time: they share trap_levels_
+            } else {
+                tbb::parallel_for(std::size_t{0}, k, goal);
+            }
             bit_set next = z;
             for (const bit_set& y : reach) next &= y;
             const bool stable = next == z;
+            if (record) {
+                bit_set removed = z;
+                removed -= next;
+                removed.for_each([&](std::size_t s) { counter.removed_at[s] = r.outer_iterations; });
+            }
             z = std::move(next);
             if (options_.progress) options_.progress({r.outer_iterations, z.count()});
             if (stable) break;
@@ -53,18 +73,22 @@ public:
         r.realizable = !lost;
         r.winning = std::move(z);
         if (!r.complete || !r.realizable || !options_.record_ranks) r.ranks.clear();
+        if (r.realizable) r.counter = {};
+        std::sort(counter.blocks.begin(), counter.blocks.end());
         r.edge_visits = stats_.edge_visits.load();
         return r;
     }
 
 private:
-    // μY. ⋁_i νX. cpre((Js_j ∧ Z') ∨ Y' ∨ (¬Je_i ∧ X')), recording ranks.
-    bit_set least_fixpoint(std::size_t j, const bit_set& z, goal_ranks& out) {
+    // μY. ⋁_i νX. cpre((Js_j ∧ Z') ∨ Y' ∨ (¬Je_i ∧ X')), recording ranks, and when `counter`
+    // is given, how the environment keeps the states of Z outside the fixpoint from goal j.
+    bit_set least_fixpoint(std::size_t j, const bit_set& z, goal_ranks& out, counter_data* counter) {
         const bit_set& goal = g_.goals(player::sys)[j];
         if (assumptions_.empty()) {
             // With no assumption to wait for, the least fixpoint is the attractor to the goal.
             bit_set y = detail::goal_attractor(g_, z, goal, out.rank, *pool_.acquire(), stats_);
             std::fill(out.assumption.begin(), out.assumption.end(), 0U);
+            if (counter) record_blocks(*counter, j, z, y);
             return y;
         }
         std::fill(out.rank.begin(), out.rank.end(), no_rank);
@@ -91,8 +115,10 @@ private:
             std::vector<bit_set> x(assumptions_.size());
             tbb::parallel_for(std::size_t{0}, assumptions_.size(), [&](std::size_t a) {
                 const bit_set& assumption = g_.goals(player::env)[assumptions_[a]];
+                std::vector<std::uint32_t> none;
                 x[a] = open;
-                x[a] -= detail::assumption_trap(g_, open, z, good_choice, assumption, *pool_.acquire(), stats_);
+                x[a] -= detail::assumption_trap(g_, open, z, good_choice, assumption, counter ? trap_levels_[a] : none,
+                                                *pool_.acquire(), stats_);
             });
             bit_set fresh(g_.num_states());
             for (std::size_t a = 0; a < x.size(); ++a) {
@@ -113,7 +139,19 @@ private:
             });
         }
         stats_.edge_visits += visits;
+        // The last round added nothing: every open state is in every trap, at the levels kept.
+        if (counter) record_blocks(*counter, j, z, y);
         return y;
+    }
+
+    void record_blocks(counter_data& counter, std::size_t j, const bit_set& z, const bit_set& y) const {
+        bit_set outside = z;
+        outside -= y;
+        outside.for_each([&](std::size_t s) {
+            counter.blocks.push_back(
+                {static_cast<node_id>(s), static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(counter.levels.size())});
+            for (const std::vector<std::uint32_t>& level : trap_levels_) counter.levels.push_back(level[s]);
+        });
     }
 
     const game& g_;
@@ -121,9 +159,20 @@ private:
     scratch_pool pool_;
     sweep_stats stats_;
     std::vector<std::uint32_t> assumptions_;  // the environment goals that matter
+    std::vector<std::vector<std::uint32_t>> trap_levels_;  // per assumption, when recording counter data
 };
 
 }  // namespace
+
+const counter_data::block* counter_data::find(node_id s, std::uint32_t j) const {
+    auto it = std::lower_bound(blocks.begin(), blocks.end(), block{s, j, 0});
+    return it != blocks.end() && it->state == s && it->goal == j ? &*it : nullptr;
+}
+
+const counter_data::block* counter_data::first(node_id s) const {
+    auto it = std::lower_bound(blocks.begin(), blocks.end(), block{s, 0, 0});
+    return it != blocks.end() && it->state == s ? &*it : nullptr;
+}
 
 std::string_view init_mode_name(init_mode m) { return m == init_mode::ae ? "ae" : "all"; }
 

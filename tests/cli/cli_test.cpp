@@ -10,21 +10,15 @@
 #include <fstream>
 #include <string>
 
+using gr1x::test::first_line;
 using gr1x::test::read_file;
 using gr1x::test::run_process;
+using gr1x::test::write_temp;
 
 namespace {
 
 const std::string gr1x_cli = GR1X_CLI;
 const std::string specs = GR1X_SPECS_DIR;
-
-std::string write_temp(const std::string& name, const std::string& text) {
-    const std::string path = "/tmp/gr1x_cli_test_" + name;
-    std::ofstream(path) << text;
-    return path;
-}
-
-std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
 const char* unrealizable = "[INPUT]\na\n[OUTPUT]\nb\n[SYS_TRANS]\nb' <-> a\n[SYS_LIVENESS]\nb & a'\n";
 

@@ -1,5 +1,6 @@
 #pragma once
-// Runs a command line (through /bin/sh) and captures its exit code, stdout and stderr.
+// Runs a command line (through /bin/sh) and captures its exit code, stdout and stderr; and
+// small file helpers for the command-line tests.
 
 #include <sys/wait.h>
 
@@ -25,6 +26,15 @@ inline std::string read_file(const std::string& path) {
     s << in.rdbuf();
     return s.str();
 }
+
+// Writes `text` to a file under /tmp named after `name` and returns its path.
+inline std::string write_temp(const std::string& name, const std::string& text) {
+    const std::string path = "/tmp/gr1x_cli_test_" + name;
+    std::ofstream(path) << text;
+    return path;
+}
+
+inline std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
 inline process_result run_process(const std::string& command) {
     char out_name[] = "/tmp/gr1x_test_out_XXXXXX";

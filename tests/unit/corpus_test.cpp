@@ -1,5 +1,7 @@
 // Verdicts on the public slugs corpus must match the table measured with slugs itself
-// (../shared/corpus/slugs/EXPECTED.md). Skips when the shared folder is not beside the checkout.
+// (../shared/corpus/slugs/EXPECTED.md), and the hand-written examples' strategies and
+// counterstrategies must pass the independent verifier. Skips when the shared folder is not
+// beside the checkout.
 
 #include <gr1x/gr1x.hpp>
 
@@ -60,8 +62,9 @@ constexpr std::uint64_t max_states = 400'000;
 constexpr std::uint64_t max_memory = std::uint64_t{512} << 20;
 
 // Decides every row of the table whose files match `filter`; specs beyond the limits below are
-// listed, not failed, and the count of decided specs must reach `min_decided`.
-void check_corpus(bool (*filter)(const std::string&), std::size_t min_decided) {
+// listed, not failed, and the count of decided specs must reach `min_decided`. With
+// `with_machines`, each decided spec's strategy or counterstrategy must pass the verifier.
+void check_corpus(bool (*filter)(const std::string&), std::size_t min_decided, bool with_machines) {
     const fs::path root = fs::path(GR1X_SHARED_DIR) / "corpus" / "slugs";
     if (!fs::exists(root / "EXPECTED.md")) {
         WARN("skipped: " << root << " is not available");
@@ -81,11 +84,17 @@ void check_corpus(bool (*filter)(const std::string&), std::size_t min_decided) {
                 limits.max_states = max_states;
                 limits.max_memory_bytes = max_memory;
                 const game g = compile(*parsed.spec, limits);
-                for (const auto& [mode, verdict] : {std::pair{init_mode::ae, row.ae}, std::pair{init_mode::all, row.all}}) {
-                    if (!known(verdict)) continue;
+                for (const auto& [mode, expected] : {std::pair{init_mode::ae, row.ae}, std::pair{init_mode::all, row.all}}) {
+                    if (!known(expected)) continue;
                     INFO("init " << init_mode_name(mode));
-                    CHECK(solve(g, {.init = mode}).realizable == (verdict == "yes"));
+                    const solve_result r = solve(g, {.init = mode, .record_counter_data = with_machines});
+                    CHECK(r.realizable == (expected == "yes"));
                     ++decided;
+                    if (!with_machines) continue;
+                    const verdict v = r.realizable ? verify(*parsed.spec, extract_strategy(*parsed.spec, g, r, mode), mode)
+                                                   : verify(*parsed.spec, extract_counterstrategy(*parsed.spec, g, r, mode), mode);
+                    INFO((r.realizable ? "strategy: " : "counterstrategy: ") << v.reason);
+                    CHECK(v.correct);
                 }
             } catch (const limit_error& e) {
                 undecided += "\n  " + path.string() + ": " + e.what();
@@ -101,10 +110,10 @@ bool generated(const std::string& file) { return file.rfind("generated/", 0) == 
 
 }  // namespace
 
-TEST_CASE("slugs corpus: hand-written examples get slugs' verdicts", "[corpus]") {
-    check_corpus(hand_written, 50);
+TEST_CASE("slugs corpus: hand-written examples get slugs' verdicts and verified machines", "[corpus]") {
+    check_corpus(hand_written, 50, true);
 }
 
 TEST_CASE("slugs corpus: generated benchmark families get slugs' verdicts", "[corpus][generated]") {
-    check_corpus(generated, 20);
+    check_corpus(generated, 20, false);
 }

@@ -71,7 +71,7 @@ void add_check_command(CLI::App& app, std::function<int()>& run) {
     auto o = std::make_shared<check_options>();
     CLI::App* cmd = app.add_subcommand("check", "decide realizability; first line REALIZABLE or UNREALIZABLE, "
                                                 "exit code 10 or 20");
-    o->add_to(*cmd);
+    o->add_to(*cmd, true);
     cmd->add_flag("--no-early-stop", o->no_early_stop,
                   "finish the fixpoint even after an initial state is lost (exact winning-state counts)");
     cmd->callback([o, &run] { run = [o] { return run_check(*o); }; });

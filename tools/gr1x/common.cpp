@@ -15,7 +15,7 @@
 
 namespace gr1x::cli {
 
-void common_options::add_to(CLI::App& command) {
+void common_options::add_to(CLI::App& command, bool json_result) {
     command.add_option("SPEC", spec_path, "the specification file")->required();
     command.add_option("--format", format, "input format; default: from the file name (.slugsin, .structuredslugs)")
         ->check(CLI::IsMember({"slugsin", "structuredslugs"}));
@@ -31,9 +31,9 @@ void common_options::add_to(CLI::App& command) {
     command.add_flag("--all-variables", all_variables,
                      "keep in the game states also the variables whose current value no formula reads "
                      "(a larger game, the same verdict)");
-    command.add_flag("--json", json, "print the result as one JSON object");
+    if (json_result) command.add_flag("--json", json, "print the result as one JSON object");
     command.add_option("-o,--output", output, "write the result to this file (atomically) instead of stdout");
-    command.add_flag("-q,--quiet", quiet, "print only the verdict line, no progress");
+    command.add_flag("-q,--quiet", quiet, "print only the result, no sizes and no progress");
 }
 
 gr1x::init_mode common_options::init_mode(input_format) const {

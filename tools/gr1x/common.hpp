@@ -43,7 +43,8 @@ struct common_options {
     bool quiet = false;
     bool all_variables = false;
 
-    void add_to(CLI::App& command);
+    /// Adds SPEC and the options every command that builds a game takes (--json when `json_result`).
+    void add_to(CLI::App& command, bool json_result);
     gr1x::init_mode init_mode(input_format format) const;
 };
 

@@ -1,0 +1,83 @@
+#include "compile/compiled_spec.hpp"
+
+namespace gr1x::detail {
+namespace {
+
+goal_program classify(program code, std::uint32_t num_vars) {
+    goal_program g{goal_program::reads::step, std::move(code)};
+    const auto& sup = g.code.support;
+    if (sup.empty())
+        g.kind = goal_program::reads::nothing;
+    else if (sup.back() < num_vars)
+        g.kind = goal_program::reads::source;
+    else if (sup.front() >= num_vars)
+        g.kind = goal_program::reads::target;
+    return g;
+}
+
+}  // namespace
+
+compiled_spec::compiled_spec(const spec& s, bool drop_unread) : layout(s.variables), n(static_cast<std::uint32_t>(s.variables.size())) {
+    for (std::uint32_t v = 0; v < n; ++v) (s.variables[v].owner == player::env ? inputs : outputs).push_back(v);
+    domains.resize(2 * std::size_t{n});
+    for (std::uint32_t v = 0; v < n; ++v) domains[v] = domains[n + v] = {s.variables[v].low, s.variables[v].high};
+    auto slots_of = [&](const std::vector<std::uint32_t>& vars, bool next) {
+        std::vector<slot_id> slots;
+        for (std::uint32_t v : vars) slots.push_back(v + (next ? n : 0));
+        return slots;
+    };
+    // Slots that some transition or liveness formula reads; read[v] for a current slot v
+    // means the state must remember variable v.
+    std::vector<bool> read(2 * std::size_t{n}, false);
+    auto note_reads = [&](const program& p) {
+        for (slot_id slot : p.support) read[slot] = true;
+    };
+    auto solver = [&](section sec, std::vector<slot_id> free, const std::vector<slot_id>& late) {
+        std::vector<program> parts;
+        for (const conjunct& c : s[sec])
+            for (expr_id part : split_conjunction(s.exprs, c.formula))
+                parts.push_back(compile_formula(s.exprs, part, n));
+        if (sec == section::env_trans || sec == section::sys_trans)
+            for (const program& p : parts) note_reads(p);
+        return std::make_unique<section_solver>(std::move(parts), std::move(free), late, layout);
+    };
+    env_init = solver(section::env_init, slots_of(inputs, false), {});
+    sys_init = solver(section::sys_init, slots_of(outputs, false), {});
+    env_trans = solver(section::env_trans, slots_of(inputs, true), {});
+    // Replies are enumerated once per move: what reads only the state is prepared per state.
+    sys_trans = solver(section::sys_trans, slots_of(outputs, true), slots_of(inputs, true));
+    const section liveness[2] = {section::env_liveness, section::sys_liveness};
+    for (int p = 0; p < 2; ++p) {
+        for (const conjunct& c : s[liveness[p]]) goals[p].push_back(classify(compile_formula(s.exprs, c.formula, n), n));
+        if (goals[p].empty()) goals[p].push_back(classify(program{{{.value = 1}}, {}}, n));  // slugs' default `1`
+        for (const goal_program& g : goals[p]) {
+            note_reads(g.code);
+            // A goal on a next value is evaluated on the target state: that variable stays too.
+            for (slot_id slot : g.code.support)
+                if (slot >= n) read[slot - n] = true;
+            if (g.kind == goal_program::reads::step) step_goal_programs.push_back(g.code);
+        }
+    }
+    stored_mask.assign(layout.words, 0);
+    for (std::uint32_t v = 0; v < n; ++v) {
+        const bool keep = !drop_unread || read[v];
+        layout.stored[v] = keep;
+        if (!keep) (s.variables[v].owner == player::env ? drops_input : drops_output) = true;
+        const state_layout::field& f = layout.fields[v];
+        if (keep && f.width > 0) stored_mask[f.word] |= ((std::uint64_t{1} << f.width) - 1) << f.shift;
+    }
+}
+
+void compiled_spec::load(std::span<interval> slots, std::span<const std::uint64_t> packed, std::uint32_t offset,
+                         const std::vector<std::uint32_t>& vars) const {
+    for (std::uint32_t v : vars) {
+        const std::int64_t x = layout.value(packed, v);
+        slots[offset + v] = {x, x};
+    }
+}
+
+void compiled_spec::forget(std::span<interval> slots, std::uint32_t offset, const std::vector<std::uint32_t>& vars) const {
+    for (std::uint32_t v : vars) slots[offset + v] = domains[offset + v];
+}
+
+}  // namespace gr1x::detail
