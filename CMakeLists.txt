@@ -14,6 +14,7 @@ endif()
 find_package(Boost 1.74 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -39,6 +40,12 @@ add_library(gr1x_lib
   src/parse/line_reader.cpp
   src/parse/slugsin.cpp
   src/parse/structuredslugs.cpp
+  src/ltlmop/sectioned_text.cpp
+  src/ltlmop/workspace.cpp
+  src/ltlmop/geometry.cpp
+  src/ltlmop/structured_english.cpp
+  src/ltlmop/jtlv_ltl.cpp
+  src/ltlmop/ltlmop_spec.cpp
   src/compile/program.cpp
   src/compile/enumerator.cpp
   src/compile/compiled_spec.cpp
@@ -50,6 +57,7 @@ add_library(gr1x_lib
   src/strategy/strategy.cpp
   src/strategy/strategy_io.cpp
   src/verify/verify.cpp
+  src/convert/spec_writer.cpp
 )
 add_library(gr1x::gr1x ALIAS gr1x_lib)
 target_compile_features(gr1x_lib PUBLIC cxx_std_20)
@@ -58,7 +66,8 @@ target_include_directories(gr1x_lib
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # nlohmann_json is header-only and used only inside the library, so consumers need not find it.
 target_link_libraries(gr1x_lib PUBLIC Boost::boost TBB::tbb
-                               PRIVATE $<BUILD_INTERFACE:gr1x_build_flags> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+                               PRIVATE $<BUILD_INTERFACE:gr1x_build_flags> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+                                       $<BUILD_INTERFACE:Eigen3::Eigen>)
 target_sources(gr1x_lib PUBLIC FILE_SET HEADERS BASE_DIRS include FILES
   include/gr1x/gr1x.hpp
   include/gr1x/error.hpp
@@ -74,6 +83,8 @@ target_sources(gr1x_lib PUBLIC FILE_SET HEADERS BASE_DIRS include FILES
   include/gr1x/strategy.hpp
   include/gr1x/strategy_io.hpp
   include/gr1x/verify.hpp
+  include/gr1x/workspace.hpp
+  include/gr1x/spec_writer.hpp
 )
 # The library is gr1x::gr1x (libgr1x); the plain name `gr1x` is the command-line tool.
 set_target_properties(gr1x_lib PROPERTIES OUTPUT_NAME gr1x EXPORT_NAME gr1x VERSION ${PROJECT_VERSION}

@@ -26,6 +26,7 @@ namespace {
 struct options {
     std::string init = "ae";
     std::uint64_t max_states = 2'000'000;
+    std::uint64_t max_memory_mib = 4096;
     bool verify = true;
     std::vector<std::string> inputs;
 };
@@ -51,6 +52,7 @@ std::string measure(const spec_file& file, const options& o, std::size_t width) 
     try {
         compile_options limits;
         limits.max_states = o.max_states;
+        limits.max_memory_bytes = o.max_memory_mib << 20;
         const game g = compile(s, limits);
         auto start = std::chrono::steady_clock::now();
         const solve_result r = solve(g, {.init = mode, .record_counter_data = true});
@@ -87,6 +89,7 @@ int main(int argc, char** argv) {
                  "*.slugsin and *.structuredslugs) and prints its size and timing next to the game's."};
     app.add_option("--init", o.init, "initial-state semantics")->check(CLI::IsMember({"ae", "all"}))->capture_default_str();
     app.add_option("--max-states", o.max_states, "skip specs whose game has more states")->capture_default_str();
+    app.add_option("--max-memory", o.max_memory_mib, "skip specs whose game would need more MiB")->capture_default_str();
     app.add_flag("!--no-verify", o.verify, "do not run the independent verifier on each machine");
     app.add_option("FILE_OR_DIR", o.inputs, "spec files or directories")->required();
     CLI11_PARSE(app, argc, argv);

@@ -18,6 +18,10 @@ add_executable(gr1x_tests
   unit/solve_test.cpp
   unit/random_differential_test.cpp
   unit/strategy_test.cpp
+  unit/workspace_test.cpp
+  unit/structured_english_test.cpp
+  unit/ltlmop_test.cpp
+  unit/spec_writer_test.cpp
   unit/corpus_test.cpp
   cli/cli_test.cpp
   cli/machines_cli_test.cpp

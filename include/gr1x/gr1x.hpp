@@ -16,8 +16,10 @@
 #include <gr1x/parse.hpp>
 #include <gr1x/solve.hpp>
 #include <gr1x/spec.hpp>
+#include <gr1x/spec_writer.hpp>
 #include <gr1x/state_set.hpp>
 #include <gr1x/stepper.hpp>
 #include <gr1x/strategy.hpp>
 #include <gr1x/strategy_io.hpp>
 #include <gr1x/verify.hpp>
+#include <gr1x/workspace.hpp>

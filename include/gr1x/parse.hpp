@@ -4,7 +4,9 @@
 /// on bad input; they return every diagnostic they found instead.
 
 #include <gr1x/diagnostic.hpp>
+#include <gr1x/solve.hpp>
 #include <gr1x/spec.hpp>
+#include <gr1x/workspace.hpp>
 
 #include <optional>
 #include <string>
@@ -13,7 +15,8 @@
 
 namespace gr1x {
 
-enum class input_format { slugsin, structuredslugs };
+/// slugs' two formats, and LTLMoP's .spec files (structured English or LTL over a region map).
+enum class input_format { slugsin, structuredslugs, ltlmop };
 
 /// The format's command-line name ("slugsin", ...).
 std::string_view format_name(input_format f);
@@ -25,9 +28,19 @@ std::optional<input_format> format_from_path(std::string_view path);
 struct parse_result {
     std::optional<gr1x::spec> spec;  ///< present exactly when `errors` is empty
     std::vector<diagnostic> errors;
+    std::vector<diagnostic> warnings;  ///< also when the spec was read
+    /// ltlmop only: the decomposed region map, and the sys integer variable that holds the
+    /// robot's location (an index into workspace->locations).
+    std::optional<gr1x::workspace> workspace;
+    std::optional<std::uint32_t> location_variable;
 };
 
-/// Parses `text` as if read from `file_name` (used in diagnostics and source locations).
+/// The initial-state semantics the format's own tools use (CONTRACT §2): `all` for ltlmop,
+/// `ae` for the slugs formats.
+init_mode default_init(input_format f);
+
+/// Parses `text` as if read from `file_name` (used in diagnostics and source locations; an
+/// ltlmop spec's RegionFile is looked up relative to the folder of `file_name`).
 parse_result parse_string(std::string_view text, input_format format, std::string file_name);
 
 /// Reads and parses a file; an unreadable file is reported as a diagnostic at line 0.

@@ -46,6 +46,9 @@ struct conjunct {
     expr_id formula = 0;
     source_location where;
     std::string text;  ///< the source text it was read from, trimmed
+    /// For LTLMoP specs: the sentence's line counted from the first line after `Spec:`, as
+    /// LTLMoP numbers sentences; 0 otherwise.
+    std::uint32_t spec_line = 0;
 };
 
 struct spec {

@@ -26,8 +26,9 @@ constexpr std::array<header, 8> headers = {{
     {"[SYS_LIVENESS]", section::sys_liveness, player::sys},
 }};
 
-// Which variables each section may mention (slugs.md §1.4).
-bool allowed(section in, player owner, bool next) {
+}  // namespace
+
+bool section_allows(section in, player owner, bool next) {
     switch (in) {
         case section::env_init: return owner == player::env && !next;
         case section::sys_init: return !next;
@@ -36,7 +37,7 @@ bool allowed(section in, player owner, bool next) {
     }
 }
 
-std::string_view allowed_description(section in) {
+std::string_view section_allows_description(section in) {
     switch (in) {
         case section::env_init: return "only current inputs";
         case section::sys_init: return "only current inputs and outputs";
@@ -44,8 +45,6 @@ std::string_view allowed_description(section in) {
         default: return "any variable";
     }
 }
-
-}  // namespace
 
 std::vector<source_line> split_lines(std::string_view text) {
     std::vector<source_line> lines;
@@ -86,10 +85,10 @@ std::uint32_t spec_builder::reference(std::string_view name, bool next, section 
     std::string shown = std::string(name) + (next ? "'" : "");
     if (it == names_.end()) throw line_error{column, "unknown variable '" + std::string(name) + "'"};
     const variable& v = spec_.variables[it->second];
-    if (!allowed(in, v.owner, next))
+    if (!section_allows(in, v.owner, next))
         throw line_error{column, std::string(next ? "next " : "") + (v.owner == player::env ? "input" : "output") +
                                      " '" + shown + "' is not allowed in [" + std::string(section_name(in)) +
-                                     "], which may mention " + std::string(allowed_description(in))};
+                                     "], which may mention " + std::string(section_allows_description(in))};
     return it->second;
 }
 

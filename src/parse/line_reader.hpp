@@ -15,6 +15,10 @@
 
 namespace gr1x::detail {
 
+/// Which variables each section may mention (slugs.md §1.4), and that rule in words.
+bool section_allows(section in, player owner, bool next);
+std::string_view section_allows_description(section in);
+
 /// One input line, trimmed; `column` is the 1-based column of the first kept character.
 struct source_line {
     std::string_view text;

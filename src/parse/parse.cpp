@@ -18,9 +18,10 @@ struct format_entry {
     std::string_view name;
     std::string_view extension;
 };
-constexpr std::array<format_entry, 2> formats = {{
+constexpr std::array<format_entry, 3> formats = {{
     {input_format::slugsin, "slugsin", ".slugsin"},
     {input_format::structuredslugs, "structuredslugs", ".structuredslugs"},
+    {input_format::ltlmop, "ltlmop", ".spec"},
 }};
 
 parse_result file_error(const std::string& path, std::string message) {
@@ -36,6 +37,8 @@ std::string_view format_name(input_format f) {
         if (e.format == f) return e.name;
     return "?";
 }
+
+init_mode default_init(input_format f) { return f == input_format::ltlmop ? init_mode::all : init_mode::ae; }
 
 std::optional<input_format> format_from_name(std::string_view name) {
     for (const format_entry& e : formats)
@@ -59,6 +62,7 @@ parse_result parse_string(std::string_view text, input_format format, std::strin
     switch (format) {
         case input_format::slugsin: return detail::parse_slugsin(text, std::move(file_name));
         case input_format::structuredslugs: return detail::parse_structuredslugs(text, std::move(file_name));
+        case input_format::ltlmop: return detail::parse_ltlmop(text, std::move(file_name));
     }
     throw usage_error("unknown input format");
 }

@@ -4,10 +4,11 @@
 namespace gr1x {
 
 std::string to_string(const diagnostic& d) {
+    const std::string kind = d.level == diagnostic::severity::error ? "error: " : "warning: ";
     // Problems with the file as a whole (it cannot be read) have no line to point at.
-    if (d.where.line == 0) return d.where.file + ": error: " + d.message;
-    return d.where.file + ":" + std::to_string(d.where.line) + ":" + std::to_string(d.where.column) +
-           ": error: " + d.message;
+    if (d.where.line == 0) return d.where.file + ": " + kind + d.message;
+    return d.where.file + ":" + std::to_string(d.where.line) + ":" + std::to_string(d.where.column) + ": " + kind +
+           d.message;
 }
 
 std::string_view section_name(section s) {

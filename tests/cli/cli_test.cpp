@@ -113,3 +113,41 @@ TEST_CASE("check -o writes the result atomically and leaves the file alone on fa
     CHECK(read_file(out) == before);
     CHECK(run_process(gr1x_cli + " check -o /nonexistent/dir/out.txt " + specs + "/slugs/delivery.structuredslugs").exit_code == 2);
 }
+
+TEST_CASE("LTLMoP specs: --init all by default, warnings and errors with their lines", "[cli][ltlmop]") {
+    const std::string listing2 = specs + "/paper/listing2_unrealizable.spec";
+    auto r = run_process(gr1x_cli + " check --json " + listing2);
+    CHECK(r.exit_code == 20);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j.at("init") == "all");
+    CHECK(j.at("format") == "ltlmop");
+    CHECK(j.at("outputs") == nlohmann::json::array({"radio", "location"}));
+    CHECK(run_process(gr1x_cli + " check " + specs + "/paper/listing1_firefighting.spec").exit_code == 10);
+    // A spec naming a room the map does not have: no verdict, the sentence's line.
+    std::string text = read_file(listing2) + "Visit garage\n";  // line 35
+    text.replace(text.find("firefighting.regions"), 20, "gr1x_cli_test_firefighting.regions");
+    write_temp("firefighting.regions", read_file(specs + "/paper/firefighting.regions"));
+    const std::string bad = write_temp("bad_room.spec", text);
+    auto e = run_process(gr1x_cli + " check " + bad);
+    CHECK(e.exit_code == 1);
+    CHECK(e.out.empty());
+    CHECK(e.err.find(bad + ":35:") != std::string::npos);
+    CHECK(e.err.find("garage") != std::string::npos);
+}
+
+TEST_CASE("convert writes slugsin and structuredslugs that get the same verdict", "[cli][convert]") {
+    const std::string listing2 = specs + "/paper/listing2_unrealizable.spec";
+    auto s = run_process(gr1x_cli + " convert " + listing2 + " --to slugsin");
+    CHECK(s.exit_code == 0);
+    CHECK(s.out.find("[OUTPUT]\nradio\nbit0\nbit1\nbit2\n") != std::string::npos);
+    CHECK(s.out.find("#   location = 0: ") != std::string::npos);
+    const std::string slugsin = write_temp("listing2.slugsin", s.out);
+    CHECK(run_process(gr1x_cli + " check --init all " + slugsin).exit_code == 20);
+    auto t = run_process(gr1x_cli + " convert " + listing2 + " --to structuredslugs -o /tmp/gr1x_cli_test_listing2.structuredslugs");
+    CHECK(t.exit_code == 0);
+    CHECK(t.out.empty());
+    CHECK(read_file("/tmp/gr1x_cli_test_listing2.structuredslugs").find("location:0...5") != std::string::npos);
+    CHECK(run_process(gr1x_cli + " check --init all /tmp/gr1x_cli_test_listing2.structuredslugs").exit_code == 20);
+    CHECK(run_process(gr1x_cli + " convert " + listing2 + " --to pdf").exit_code == 2);
+    CHECK(run_process(gr1x_cli + " convert " + listing2).exit_code == 2);
+}

@@ -15,12 +15,16 @@
 
 namespace gr1x::cli {
 
-void common_options::add_to(CLI::App& command, bool json_result) {
+void add_spec_options(CLI::App& command, std::string& spec_path, std::string& format) {
     command.add_option("SPEC", spec_path, "the specification file")->required();
-    command.add_option("--format", format, "input format; default: from the file name (.slugsin, .structuredslugs)")
-        ->check(CLI::IsMember({"slugsin", "structuredslugs"}));
+    command.add_option("--format", format, "input format; default: from the file name (.slugsin, .structuredslugs, .spec)")
+        ->check(CLI::IsMember({"slugsin", "structuredslugs", "ltlmop"}));
+}
+
+void common_options::add_to(CLI::App& command, bool json_result) {
+    add_spec_options(command, spec_path, format);
     command.add_option("--init", init, "initial-state semantics: ae (every allowed input has a winning output; default "
-                                       "for slugs formats) or all (every allowed state wins)")
+                                       "for slugs formats) or all (every allowed state wins; default for ltlmop)")
         ->check(CLI::IsMember({"ae", "all"}));
     command.add_option("--threads", threads, "worker threads; 0 = all cores")->default_val(0);
     command.add_option("--max-states", max_states, "stop with exit code 3 after this many states; 0 = no limit")
@@ -36,8 +40,8 @@ void common_options::add_to(CLI::App& command, bool json_result) {
     command.add_flag("-q,--quiet", quiet, "print only the result, no sizes and no progress");
 }
 
-gr1x::init_mode common_options::init_mode(input_format) const {
-    // slugs' and gr1c's default is ae; LTLMoP's (a later front end) will be all.
+gr1x::init_mode common_options::init_mode(input_format spec_format) const {
+    if (init.empty()) return default_init(spec_format);
     return init == "all" ? gr1x::init_mode::all : gr1x::init_mode::ae;
 }
 
@@ -50,9 +54,11 @@ loaded_spec load_spec(const common_options& o) {
     std::optional<input_format> format = o.format.empty() ? format_from_path(o.spec_path) : format_from_name(o.format);
     if (!format)
         throw failure{exit_usage, fmt::format("gr1x: error: cannot tell the format of '{}' from its name; "
-                                              "use --format slugsin|structuredslugs",
+                                              "use --format slugsin|structuredslugs|ltlmop",
                                               o.spec_path)};
     parse_result parsed = parse_file(o.spec_path, *format);
+    if (!o.quiet)
+        for (const diagnostic& w : parsed.warnings) std::cerr << to_string(w) << '\n';
     if (!parsed.spec) {
         constexpr std::size_t shown = 20;
         std::string message;
@@ -62,7 +68,7 @@ loaded_spec load_spec(const common_options& o) {
             message += fmt::format("\ngr1x: {} more errors not shown", parsed.errors.size() - shown);
         throw failure{exit_bad_input, message};
     }
-    return {std::move(*parsed.spec), *format, seconds_since(start)};
+    return {std::move(*parsed.spec), *format, seconds_since(start), std::move(parsed.workspace), parsed.location_variable};
 }
 
 namespace {

@@ -45,14 +45,20 @@ struct common_options {
 
     /// Adds SPEC and the options every command that builds a game takes (--json when `json_result`).
     void add_to(CLI::App& command, bool json_result);
-    gr1x::init_mode init_mode(input_format format) const;
+    /// --init, or the default of the spec's format.
+    gr1x::init_mode init_mode(input_format spec_format) const;
 };
 
 struct loaded_spec {
     gr1x::spec spec;
     input_format format;
     double parse_seconds;
+    std::optional<gr1x::workspace> workspace;  ///< ltlmop specs: their region map
+    std::optional<std::uint32_t> location_variable;  ///< ltlmop specs: the robot's location
 };
+
+/// Adds SPEC and --format.
+void add_spec_options(CLI::App& command, std::string& spec_path, std::string& format);
 
 /// Parses the spec named on the command line; bad input becomes failure{exit_bad_input}.
 loaded_spec load_spec(const common_options& o);

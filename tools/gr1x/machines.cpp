@@ -116,10 +116,8 @@ void add_machine_commands(CLI::App& app, std::function<int()>& run) {
     auto check = std::make_shared<verify_options>();
     CLI::App* v = app.add_subcommand("verify", "check a strategy or counterstrategy file (gr1x json) against the spec, "
                                                "independently of the solver; exit code 0 correct, 5 not");
-    v->add_option("SPEC", check->spec_path, "the specification file")->required();
+    add_spec_options(*v, check->spec_path, check->format);
     v->add_option("FILE", check->machine_path, "the strategy or counterstrategy, as written by synth or counter")->required();
-    v->add_option("--format", check->format, "input format of SPEC; default: from the file name")
-        ->check(CLI::IsMember({"slugsin", "structuredslugs"}));
     v->add_option("--init", check->init, "initial-state semantics to check against; default: the file's")
         ->check(CLI::IsMember({"ae", "all"}));
     v->add_flag("--json", check->json, "print the result as one JSON object");

@@ -1,0 +1,200 @@
+#include <gr1x/error.hpp>
+#include <gr1x/spec_writer.hpp>
+
+#include <functional>
+#include <map>
+#include <set>
+#include <vector>
+
+namespace gr1x {
+namespace {
+
+struct integer_bits {
+    std::vector<std::string> names;  ///< bit names, in the order `weight` gives
+    bool most_significant_first = false;
+    std::uint32_t count() const { return static_cast<std::uint32_t>(names.size()); }
+};
+
+std::uint32_t bits_for(std::uint64_t domain) {
+    std::uint32_t bits = 0;
+    while ((std::uint64_t{1} << bits) < domain) ++bits;
+    return bits;
+}
+
+class writer {
+public:
+    writer(const spec& s, input_format to, const spec_write_options& o)
+        : s_(s), slugsin_(to == input_format::slugsin), header_(o.header) {
+        if (to != input_format::slugsin && to != input_format::structuredslugs)
+            throw usage_error("specs can be written as slugsin or structuredslugs only");
+        for (std::uint32_t v = 0; v < s.variables.size(); ++v) {
+            const variable& var = s.variables[v];
+            if (var.type != expr_type::integer || !slugsin_) continue;
+            integer_bits b;
+            const std::uint32_t n = bits_for(var.domain_size());
+            b.most_significant_first = o.region_variable == v;
+            for (std::uint32_t k = 0; k < n; ++k)
+                b.names.push_back(b.most_significant_first ? "bit" + std::to_string(k)
+                                  : k == 0 ? var.name + "@0." + std::to_string(var.low) + "." + std::to_string(var.high)
+                                           : var.name + "@" + std::to_string(k));
+            bits_[v] = std::move(b);
+        }
+    }
+
+    std::string write() {
+        std::string out;
+        for (const std::string& line : header_) out += "# " + line + "\n";
+        for (player p : {player::env, player::sys}) {
+            out += p == player::env ? "[INPUT]\n" : "\n[OUTPUT]\n";
+            for (std::uint32_t v = 0; v < s_.variables.size(); ++v) {
+                const variable& var = s_.variables[v];
+                if (var.owner != p) continue;
+                if (var.type == expr_type::boolean) {
+                    out += var.name + "\n";
+                } else if (!slugsin_) {
+                    out += var.name + ":" + std::to_string(var.low) + "..." + std::to_string(var.high) + "\n";
+                } else {
+                    for (const std::string& bit : bits_.at(v).names) out += bit + "\n";
+                }
+            }
+        }
+        for (section sec : all_sections) {
+            out += "\n[" + std::string(section_name(sec)) + "]\n";
+            if (slugsin_) out += range_constraints(sec);
+            for (const conjunct& c : s_[sec]) {
+                out += "# " + (c.where.line ? "line " + std::to_string(c.where.line) + ": " : std::string()) + c.text + "\n";
+                out += text(c.formula) + "\n";
+            }
+        }
+        return out;
+    }
+
+private:
+    // slugs' range constraints for integers whose range is not a power of two: inputs in
+    // ENV_INIT (current) and ENV_TRANS (next), outputs in SYS_INIT and SYS_TRANS.
+    std::string range_constraints(section sec) {
+        const bool init = sec == section::env_init || sec == section::sys_init;
+        const bool trans = sec == section::env_trans || sec == section::sys_trans;
+        if (!init && !trans) return "";
+        const player owner = sec == section::env_init || sec == section::env_trans ? player::env : player::sys;
+        std::string out;
+        for (const auto& [v, b] : bits_) {
+            const variable& var = s_.variables[v];
+            if (var.owner != owner || var.domain_size() == (std::uint64_t{1} << b.count())) continue;
+            std::string any;
+            for (std::int64_t x = var.low; x <= var.high; ++x) any = any.empty() ? code(v, x, trans) : "| " + code(v, x, trans) + " " + any;
+            out += "## Variable limits: " + std::to_string(var.low) + "<=" + var.name + (trans ? "'" : "") + "<=" +
+                   std::to_string(var.high) + "\n" + any + "\n";
+        }
+        return out;
+    }
+
+    // slugsin: the conjunction of bit literals that says integer `v` has value `x`.
+    std::string code(std::uint32_t v, std::int64_t x, bool next) const {
+        const integer_bits& b = bits_.at(v);
+        const auto stored = static_cast<std::uint64_t>(x - s_.variables[v].low);
+        std::string out = "1";
+        for (std::uint32_t k = 0; k < b.count(); ++k) {
+            const std::uint32_t weight = b.most_significant_first ? b.count() - 1 - k : k;
+            const std::string literal = ((stored >> weight) & 1U ? "" : "! ") + b.names[k] + (next ? "'" : "");
+            out = k == 0 ? literal : "& " + literal + " " + out;
+        }
+        return out;
+    }
+
+    std::string text(expr_id id) {
+        if (auto it = memo_.find(id); it != memo_.end()) return it->second;
+        const expr_node& n = s_.exprs[id];
+        std::string out;
+        const bool comparison = n.op == expr_op::equal || n.op == expr_op::less || n.op == expr_op::less_equal;
+        if (slugsin_ && comparison) {
+            out = expand_comparison(id);
+        } else if (slugsin_) {
+            switch (n.op) {
+                case expr_op::constant: out = n.value ? "1" : "0"; break;
+                case expr_op::variable: out = s_.variables[n.var].name + (n.next ? "'" : ""); break;
+                case expr_op::negation: out = "! " + text(n.lhs); break;
+                case expr_op::conjunction: out = "& " + text(n.lhs) + " " + text(n.rhs); break;
+                case expr_op::disjunction: out = "| " + text(n.lhs) + " " + text(n.rhs); break;
+                case expr_op::exclusive_or: out = "^ " + text(n.lhs) + " " + text(n.rhs); break;
+                default: throw internal_error("an integer term outside a comparison");
+            }
+        } else {
+            static const std::map<expr_op, const char*> infix = {
+                {expr_op::conjunction, " & "}, {expr_op::disjunction, " | "}, {expr_op::exclusive_or, " ^ "},
+                {expr_op::sum, " + "},         {expr_op::equal, " = "},       {expr_op::less, " < "},
+                {expr_op::less_equal, " <= "}};
+            switch (n.op) {
+                case expr_op::constant:
+                    out = n.type == expr_type::integer ? std::to_string(n.value) : n.value ? "TRUE" : "FALSE";
+                    break;
+                case expr_op::variable: out = s_.variables[n.var].name + (n.next ? "'" : ""); break;
+                case expr_op::negation: out = "!" + text(n.lhs); break;
+                default: out = "(" + text(n.lhs) + infix.at(n.op) + text(n.rhs) + ")"; break;
+            }
+        }
+        return memo_[id] = out;
+    }
+
+    // A comparison over integers, in slugsin: the disjunction, over the values of its integer
+    // variables that satisfy it, of their codes.
+    std::string expand_comparison(expr_id id) {
+        std::set<std::pair<std::uint32_t, bool>> vars;  // (variable, next)
+        std::function<void(expr_id)> collect = [&](expr_id e) {
+            const expr_node& n = s_.exprs[e];
+            if (n.op == expr_op::variable) vars.insert({n.var, n.next});
+            if (n.op != expr_op::constant && n.op != expr_op::variable) {
+                collect(n.lhs);
+                if (n.op != expr_op::negation) collect(n.rhs);
+            }
+        };
+        collect(id);
+        std::uint64_t combinations = 1;
+        for (const auto& [v, next] : vars) combinations *= s_.variables[v].domain_size();
+        if (combinations > 65536)
+            throw usage_error("a comparison over " + std::to_string(vars.size()) + " integers has " + std::to_string(combinations) +
+                              " value combinations, too many to write in slugsin; write structuredslugs instead");
+        std::map<std::pair<std::uint32_t, bool>, std::int64_t> value;
+        for (const auto& [v, next] : vars) value[{v, next}] = s_.variables[v].low;
+        std::function<std::int64_t(expr_id)> eval = [&](expr_id e) -> std::int64_t {
+            const expr_node& n = s_.exprs[e];
+            switch (n.op) {
+                case expr_op::constant: return n.value;
+                case expr_op::variable: return value.at({n.var, n.next});
+                case expr_op::sum: return eval(n.lhs) + eval(n.rhs);
+                case expr_op::equal: return eval(n.lhs) == eval(n.rhs);
+                case expr_op::less: return eval(n.lhs) < eval(n.rhs);
+                case expr_op::less_equal: return eval(n.lhs) <= eval(n.rhs);
+                default: throw internal_error("a Boolean term inside a comparison");
+            }
+        };
+        std::string out = "0";
+        for (std::uint64_t k = 0; k < combinations; ++k) {
+            std::uint64_t rest = k;
+            for (auto& [key, x] : value) {
+                const std::uint64_t size = s_.variables[key.first].domain_size();
+                x = s_.variables[key.first].low + static_cast<std::int64_t>(rest % size);
+                rest /= size;
+            }
+            if (!eval(id)) continue;
+            std::string term = "1";
+            for (const auto& [key, x] : value) term = "& " + code(key.first, x, key.second) + " " + term;
+            out = "| " + term + " " + out;
+        }
+        return out;
+    }
+
+    const spec& s_;
+    bool slugsin_;
+    std::vector<std::string> header_;
+    std::map<std::uint32_t, integer_bits> bits_;
+    std::map<expr_id, std::string> memo_;
+};
+
+}  // namespace
+
+std::string write_spec(const spec& s, input_format to, const spec_write_options& options) {
+    return writer(s, to, options).write();
+}
+
+}  // namespace gr1x

@@ -1,0 +1,52 @@
+// gr1x convert's writers: a spec written as slugsin or structuredslugs and read back has the
+// same winning initial condition, on seeded random specs with integers and on a fixed example.
+
+#include "support/parse_helpers.hpp"
+#include "support/random_spec.hpp"
+
+#include <gr1x/gr1x.hpp>
+
+#include <catch2/catch.hpp>
+
+using namespace gr1x;
+using gr1x::test::parse_ok;
+
+namespace {
+
+bool realizable(const spec& s, init_mode mode) { return solve(compile(s), {.init = mode}).realizable; }
+
+}  // namespace
+
+TEST_CASE("random specs written as slugsin and structuredslugs keep their verdicts", "[writer][random]") {
+    std::size_t with_integers = 0;
+    for (std::uint64_t seed = 1; seed <= 600; ++seed) {
+        const test::random_spec r = test::make_random_spec(seed);
+        const spec s = parse_ok(r.text, r.format);
+        with_integers += std::any_of(s.variables.begin(), s.variables.end(),
+                                     [](const variable& v) { return v.type == expr_type::integer; });
+        for (input_format to : {input_format::slugsin, input_format::structuredslugs}) {
+            const std::string text = write_spec(s, to);
+            INFO("seed " << seed << " as " << format_name(to) << "\n" << r.text << "\n---\n" << text);
+            const spec again = parse_ok(text, to);
+            for (init_mode mode : {init_mode::ae, init_mode::all}) CHECK(realizable(again, mode) == realizable(s, mode));
+        }
+    }
+    CHECK(with_integers > 100);
+}
+
+TEST_CASE("integers in slugsin: slugs' bit names, range limits, or LTLMoP's region bits", "[writer]") {
+    const spec s = parse_ok("[OUTPUT]\nc:2...4\nflag\n[SYS_INIT]\nc = 3\n[SYS_TRANS]\nc' = c\n", input_format::structuredslugs);
+    const std::string slugs = write_spec(s, input_format::slugsin);
+    CHECK(slugs.find("[OUTPUT]\nc@0.2.4\nc@1\nflag\n") != std::string::npos);
+    CHECK(slugs.find("## Variable limits: 2<=c<=4\n") != std::string::npos);  // 3 values in 2 bits
+    CHECK(slugs.find("## Variable limits: 2<=c'<=4\n") != std::string::npos);
+    CHECK(slugs.find("# line 5: c = 3\n") != std::string::npos);
+    const std::string bits = write_spec(s, input_format::slugsin, {.region_variable = 0});
+    CHECK(bits.find("[OUTPUT]\nbit0\nbit1\nflag\n") != std::string::npos);
+    // c = 3 is stored as 1: bit0 (most significant) clear, bit1 set.
+    CHECK(bits.find("& bit1 ! bit0") != std::string::npos);
+    const std::string infix = write_spec(s, input_format::structuredslugs);
+    CHECK(infix.find("[OUTPUT]\nc:2...4\nflag\n") != std::string::npos);
+    CHECK(infix.find("(c = c')") != std::string::npos);  // operands in the store's order
+    CHECK_THROWS_AS(write_spec(s, input_format::ltlmop), usage_error);
+}
