@@ -21,3 +21,7 @@ target_link_libraries(attractor_bench PRIVATE gr1x::gr1x CLI11::CLI11 fmt::fmt T
 # machine_bench: strategy / counterstrategy extraction time and size against game size.
 add_executable(machine_bench machine_bench.cpp)
 target_link_libraries(machine_bench PRIVATE gr1x::gr1x CLI11::CLI11 fmt::fmt gr1x_build_flags)
+
+# analyze_bench: diagnosis time (findings, cores, explanations) per spec.
+add_executable(analyze_bench analyze_bench.cpp)
+target_link_libraries(analyze_bench PRIVATE gr1x::gr1x CLI11::CLI11 fmt::fmt gr1x_build_flags)

@@ -1,6 +1,7 @@
 #pragma once
 // The spec files a benchmark runner is given: files as named, directories searched
-// recursively for *.slugsin and *.structuredslugs, each directory's finds sorted by path.
+// recursively for spec files (by default *.slugsin and *.structuredslugs), each directory's
+// finds sorted by path.
 
 #include <fmt/core.h>
 
@@ -24,12 +25,15 @@ struct spec_file {
     std::string shown;  ///< relative to the directory given on the command line
 };
 
-inline bool is_spec_name(const fs::path& p) {
-    const fs::path ext = p.extension();
-    return ext == ".slugsin" || ext == ".structuredslugs";
+/// slugs' formats; runners that also read LTLMoP specs add ".spec".
+inline const std::vector<std::string> slugs_extensions = {".slugsin", ".structuredslugs"};
+
+inline bool is_spec_name(const fs::path& p, const std::vector<std::string>& extensions) {
+    return std::find(extensions.begin(), extensions.end(), p.extension().string()) != extensions.end();
 }
 
-inline std::vector<spec_file> collect_specs(const std::vector<std::string>& inputs) {
+inline std::vector<spec_file> collect_specs(const std::vector<std::string>& inputs,
+                                            const std::vector<std::string>& extensions = slugs_extensions) {
     std::vector<spec_file> specs;
     for (const std::string& input : inputs) {
         const fs::path root(input);
@@ -38,7 +42,7 @@ inline std::vector<spec_file> collect_specs(const std::vector<std::string>& inpu
             std::vector<spec_file> found;
             for (auto it = fs::recursive_directory_iterator(root, fs::directory_options::follow_directory_symlink, ec);
                  !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-                if (it->is_regular_file(ec) && is_spec_name(it->path()))
+                if (it->is_regular_file(ec) && is_spec_name(it->path(), extensions))
                     found.push_back({it->path(), it->path().lexically_relative(root).generic_string()});
             }
             if (ec) throw usage_failure{fmt::format("cannot read directory '{}': {}", input, ec.message())};

@@ -9,6 +9,7 @@ add_executable(gr1x_tests
   main.cpp
   support/reference_solver.cpp
   support/random_spec.cpp
+  support/cooperative_run.cpp
   unit/expr_test.cpp
   unit/parse_slugsin_test.cpp
   unit/parse_structuredslugs_test.cpp
@@ -22,6 +23,8 @@ add_executable(gr1x_tests
   unit/structured_english_test.cpp
   unit/ltlmop_test.cpp
   unit/spec_writer_test.cpp
+  unit/analyze_test.cpp
+  unit/core_explain_test.cpp
   unit/corpus_test.cpp
   cli/cli_test.cpp
   cli/machines_cli_test.cpp

@@ -8,6 +8,7 @@
 ///     gr1x::game g = gr1x::compile(*parsed.spec);
 ///     gr1x::solve_result r = gr1x::solve(g, {.init = gr1x::init_mode::ae});
 
+#include <gr1x/analyze.hpp>
 #include <gr1x/compile.hpp>
 #include <gr1x/diagnostic.hpp>
 #include <gr1x/error.hpp>

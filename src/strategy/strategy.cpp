@@ -1,4 +1,4 @@
-#include "compile/state_table.hpp"
+#include "strategy/full_valuations.hpp"
 
 #include <gr1x/error.hpp>
 #include <gr1x/stepper.hpp>
@@ -13,48 +13,11 @@
 namespace gr1x {
 namespace {
 
-using packed = std::vector<std::uint64_t>;
-
-// The bits of the variables `wanted` accepts.
-template <class Wanted>
-packed mask_of(const state_layout& l, Wanted&& wanted) {
-    packed mask(l.words, 0);
-    for (std::uint32_t v = 0; v < l.variables.size(); ++v)
-        if (wanted(v) && l.fields[v].width > 0) mask[l.fields[v].word] |= ((std::uint64_t{1} << l.fields[v].width) - 1) << l.fields[v].shift;
-    return mask;
-}
-
-// Maps full valuations (packed as the stepper packs them, which places every variable where
-// the game's layout does) to the game states they project to.
-class projection {
-public:
-    explicit projection(const game& g)
-        : table_(g.layout().words), mask_(mask_of(g.layout(), [&](std::uint32_t v) { return g.layout().stored[v]; })) {
-        for (node_id s = 0; s < g.num_states(); ++s) table_.insert(g.packed(s), detail::hash_state(g.packed(s)));
-    }
-
-    node_id state_of(std::span<const std::uint64_t> full) {
-        for (std::size_t k = 0; k < mask_.size(); ++k) scratch_[k] = full[k] & mask_[k];
-        const std::uint32_t s = table_.find(scratch_);
-        if (s == detail::state_table::absent) throw internal_error("a reachable valuation is not a state of the game");
-        return s;
-    }
-
-private:
-    detail::state_table table_;
-    packed mask_;
-    packed scratch_ = packed(mask_.size());
-};
-
-std::vector<std::int64_t> values_of(const state_layout& layout, std::span<const std::uint64_t> packed_state) {
-    std::vector<std::int64_t> v;
-    for (std::uint32_t var = 0; var < layout.variables.size(); ++var) v.push_back(layout.value(packed_state, var));
-    return v;
-}
-
-std::span<const std::uint64_t> item(const packed& list, std::size_t k, std::uint32_t w) {
-    return std::span<const std::uint64_t>(list).subspan(k * w, w);
-}
+using detail::item;
+using detail::mask_of;
+using detail::packed;
+using detail::projection;
+using detail::values_of;
 
 // The next goal after `current` once a step met it, skipping the goals the same step meets
 // too (never past `current` itself).

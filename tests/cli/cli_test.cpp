@@ -151,3 +151,36 @@ TEST_CASE("convert writes slugsin and structuredslugs that get the same verdict"
     CHECK(run_process(gr1x_cli + " convert " + listing2 + " --to pdf").exit_code == 2);
     CHECK(run_process(gr1x_cli + " convert " + listing2).exit_code == 2);
 }
+
+TEST_CASE("analyze explains the paper's Example 2 and Listing 2", "[cli][analyze]") {
+    auto text = run_process(gr1x_cli + " analyze " + specs + "/paper/example2_firefighting.spec");
+    CHECK(text.exit_code == 20);
+    CHECK(first_line(text.out) == "UNSYNTHESIZABLE");
+    CHECK(text.out.find("system unrealizable (deadlock): System is unrealizable because the environment can force a "
+                        "safety violation.") != std::string::npos);
+    CHECK(text.out.find("example2_firefighting.spec:35: If you did not activate carrying_item then always not porch") !=
+          std::string::npos);
+    CHECK(text.out.find("then the environment sets: person") != std::string::npos);
+
+    auto r = run_process(gr1x_cli + " analyze --json " + specs + "/paper/listing2_unrealizable.spec");
+    CHECK(r.exit_code == 20);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j.at("synthesizable") == false);
+    CHECK(j.at("trivial") == false);
+    const auto& f = j.at("findings").at(0);
+    CHECK(f.at("code") == "goal_unrealizable");
+    CHECK(f.at("player") == "sys");
+    CHECK(f.at("goal") == 0);
+    CHECK(f.at("method") == "paper");
+    CHECK(f.at("message") == "System highlighted goal(s) unrealizable: 0");
+    bool visit_porch = false;
+    for (const auto& s : f.at("sentences")) visit_porch |= s.at("text") == "Visit porch" && s.at("spec_line") == 3;
+    CHECK(visit_porch);
+    for (const auto& s : f.at("core")) CHECK(s.at("text") != "Always do not radio");
+    CHECK(f.at("explanation").at("kind") == "livelock");
+    CHECK(f.at("explanation").at("unreached_goal") == 0);
+
+    auto ok = run_process(gr1x_cli + " analyze " + specs + "/paper/listing1_firefighting.spec");
+    CHECK(ok.exit_code == 10);
+    CHECK(first_line(ok.out) == "SYNTHESIZABLE");
+}
