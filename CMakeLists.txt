@@ -40,6 +40,7 @@ add_library(gr1x_lib
   src/parse/line_reader.cpp
   src/parse/slugsin.cpp
   src/parse/structuredslugs.cpp
+  src/parse/spc.cpp
   src/ltlmop/sectioned_text.cpp
   src/ltlmop/workspace.cpp
   src/ltlmop/geometry.cpp
@@ -58,9 +59,11 @@ add_library(gr1x_lib
   src/strategy/strategy_io.cpp
   src/verify/verify.cpp
   src/convert/spec_writer.cpp
+  src/convert/spc_writer.cpp
   src/analyze/analyze.cpp
   src/analyze/core.cpp
   src/analyze/explain.cpp
+  src/generate/families.cpp
 )
 add_library(gr1x::gr1x ALIAS gr1x_lib)
 target_compile_features(gr1x_lib PUBLIC cxx_std_20)
@@ -89,6 +92,7 @@ target_sources(gr1x_lib PUBLIC FILE_SET HEADERS BASE_DIRS include FILES
   include/gr1x/workspace.hpp
   include/gr1x/spec_writer.hpp
   include/gr1x/analyze.hpp
+  include/gr1x/generate.hpp
 )
 # The library is gr1x::gr1x (libgr1x); the plain name `gr1x` is the command-line tool.
 set_target_properties(gr1x_lib PROPERTIES OUTPUT_NAME gr1x EXPORT_NAME gr1x VERSION ${PROJECT_VERSION}

@@ -23,6 +23,8 @@ add_executable(gr1x_tests
   unit/structured_english_test.cpp
   unit/ltlmop_test.cpp
   unit/spec_writer_test.cpp
+  unit/spc_test.cpp
+  unit/generate_test.cpp
   unit/analyze_test.cpp
   unit/core_explain_test.cpp
   unit/corpus_test.cpp

@@ -9,6 +9,7 @@ add_executable(gr1x
   gr1x/machines.cpp
   gr1x/convert.cpp
   gr1x/analyze.cpp
+  gr1x/generate.cpp
 )
 target_link_libraries(gr1x PRIVATE gr1x::gr1x CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json gr1x_build_flags)
 install(TARGETS gr1x RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -15,8 +15,9 @@
 
 namespace gr1x {
 
-/// slugs' two formats, and LTLMoP's .spec files (structured English or LTL over a region map).
-enum class input_format { slugsin, structuredslugs, ltlmop };
+/// slugs' two formats, LTLMoP's .spec files (structured English or LTL over a region map),
+/// and gr1c's .spc.
+enum class input_format { slugsin, structuredslugs, ltlmop, spc };
 
 /// The format's command-line name ("slugsin", ...).
 std::string_view format_name(input_format f);

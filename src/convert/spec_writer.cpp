@@ -1,6 +1,9 @@
 #include <gr1x/error.hpp>
 #include <gr1x/spec_writer.hpp>
 
+#include "convert/comparison.hpp"
+#include "convert/spc_writer.hpp"
+
 #include <functional>
 #include <map>
 #include <set>
@@ -139,46 +142,10 @@ private:
     // A comparison over integers, in slugsin: the disjunction, over the values of its integer
     // variables that satisfy it, of their codes.
     std::string expand_comparison(expr_id id) {
-        std::set<std::pair<std::uint32_t, bool>> vars;  // (variable, next)
-        std::function<void(expr_id)> collect = [&](expr_id e) {
-            const expr_node& n = s_.exprs[e];
-            if (n.op == expr_op::variable) vars.insert({n.var, n.next});
-            if (n.op != expr_op::constant && n.op != expr_op::variable) {
-                collect(n.lhs);
-                if (n.op != expr_op::negation) collect(n.rhs);
-            }
-        };
-        collect(id);
-        std::uint64_t combinations = 1;
-        for (const auto& [v, next] : vars) combinations *= s_.variables[v].domain_size();
-        if (combinations > 65536)
-            throw usage_error("a comparison over " + std::to_string(vars.size()) + " integers has " + std::to_string(combinations) +
-                              " value combinations, too many to write in slugsin; write structuredslugs instead");
-        std::map<std::pair<std::uint32_t, bool>, std::int64_t> value;
-        for (const auto& [v, next] : vars) value[{v, next}] = s_.variables[v].low;
-        std::function<std::int64_t(expr_id)> eval = [&](expr_id e) -> std::int64_t {
-            const expr_node& n = s_.exprs[e];
-            switch (n.op) {
-                case expr_op::constant: return n.value;
-                case expr_op::variable: return value.at({n.var, n.next});
-                case expr_op::sum: return eval(n.lhs) + eval(n.rhs);
-                case expr_op::equal: return eval(n.lhs) == eval(n.rhs);
-                case expr_op::less: return eval(n.lhs) < eval(n.rhs);
-                case expr_op::less_equal: return eval(n.lhs) <= eval(n.rhs);
-                default: throw internal_error("a Boolean term inside a comparison");
-            }
-        };
         std::string out = "0";
-        for (std::uint64_t k = 0; k < combinations; ++k) {
-            std::uint64_t rest = k;
-            for (auto& [key, x] : value) {
-                const std::uint64_t size = s_.variables[key.first].domain_size();
-                x = s_.variables[key.first].low + static_cast<std::int64_t>(rest % size);
-                rest /= size;
-            }
-            if (!eval(id)) continue;
+        for (const detail::integer_values& values : detail::expand_comparison(s_, id, "in slugsin; write structuredslugs instead").holds) {
             std::string term = "1";
-            for (const auto& [key, x] : value) term = "& " + code(key.first, x, key.second) + " " + term;
+            for (const auto& [key, x] : values) term = "& " + code(key.first, x, key.second) + " " + term;
             out = "| " + term + " " + out;
         }
         return out;
@@ -194,6 +161,7 @@ private:
 }  // namespace
 
 std::string write_spec(const spec& s, input_format to, const spec_write_options& options) {
+    if (to == input_format::spc) return detail::write_spc(s, options);
     return writer(s, to, options).write();
 }
 

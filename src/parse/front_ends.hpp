@@ -12,6 +12,7 @@ namespace gr1x::detail {
 parse_result parse_slugsin(std::string_view text, std::string file);
 parse_result parse_structuredslugs(std::string_view text, std::string file);
 parse_result parse_ltlmop(std::string_view text, std::string file);
+parse_result parse_spc(std::string_view text, std::string file);
 
 /// Parses `line` as one slugsin prefix formula (slugs.md §1.3). Throws line_error.
 expr_id parse_prefix_formula(const source_line& line, section in, spec_builder& builder);

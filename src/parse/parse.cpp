@@ -18,10 +18,11 @@ struct format_entry {
     std::string_view name;
     std::string_view extension;
 };
-constexpr std::array<format_entry, 3> formats = {{
+constexpr std::array<format_entry, 4> formats = {{
     {input_format::slugsin, "slugsin", ".slugsin"},
     {input_format::structuredslugs, "structuredslugs", ".structuredslugs"},
     {input_format::ltlmop, "ltlmop", ".spec"},
+    {input_format::spc, "spc", ".spc"},
 }};
 
 parse_result file_error(const std::string& path, std::string message) {
@@ -63,6 +64,7 @@ parse_result parse_string(std::string_view text, input_format format, std::strin
         case input_format::slugsin: return detail::parse_slugsin(text, std::move(file_name));
         case input_format::structuredslugs: return detail::parse_structuredslugs(text, std::move(file_name));
         case input_format::ltlmop: return detail::parse_ltlmop(text, std::move(file_name));
+        case input_format::spc: return detail::parse_spc(text, std::move(file_name));
     }
     throw usage_error("unknown input format");
 }

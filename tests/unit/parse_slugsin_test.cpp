@@ -117,9 +117,12 @@ TEST_CASE("parse_file reports unreadable files without a line", "[parse]") {
 TEST_CASE("formats are chosen by extension or by name", "[parse]") {
     CHECK(format_from_path("a/b.slugsin") == input_format::slugsin);
     CHECK(format_from_path("b.structuredslugs") == input_format::structuredslugs);
+    CHECK(format_from_path("robot.spec") == input_format::ltlmop);
+    CHECK(format_from_path("arbiter.spc") == input_format::spc);
     CHECK_FALSE(format_from_path("b.txt").has_value());
     CHECK(format_from_name("structuredslugs") == input_format::structuredslugs);
-    CHECK_FALSE(format_from_name("spc").has_value());
+    CHECK(format_from_name("spc") == input_format::spc);
+    CHECK_FALSE(format_from_name("aut").has_value());
     CHECK(format_name(input_format::slugsin) == "slugsin");
 }
 

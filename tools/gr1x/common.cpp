@@ -17,8 +17,8 @@ namespace gr1x::cli {
 
 void add_spec_options(CLI::App& command, std::string& spec_path, std::string& format) {
     command.add_option("SPEC", spec_path, "the specification file")->required();
-    command.add_option("--format", format, "input format; default: from the file name (.slugsin, .structuredslugs, .spec)")
-        ->check(CLI::IsMember({"slugsin", "structuredslugs", "ltlmop"}));
+    command.add_option("--format", format, "input format; default: from the file name (.slugsin, .structuredslugs, .spec, .spc)")
+        ->check(CLI::IsMember({"slugsin", "structuredslugs", "ltlmop", "spc"}));
 }
 
 void common_options::add_to(CLI::App& command, bool json_result) {

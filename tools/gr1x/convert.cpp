@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 
+#include <gr1x/error.hpp>
 #include <gr1x/spec_writer.hpp>
 
 #include <fmt/core.h>
@@ -37,7 +38,13 @@ int run_convert(const convert_options& o) {
     const loaded_spec loaded = load_spec(o);
     const input_format to = *format_from_name(o.to);
     spec_write_options options{.region_variable = loaded.location_variable, .header = header_of(o, loaded, to)};
-    write_output(o, write_spec(loaded.spec, to, options));
+    std::string text;
+    try {
+        text = write_spec(loaded.spec, to, options);
+    } catch (const usage_error& e) {  // something the target format cannot express
+        throw failure{exit_usage, fmt::format("gr1x: error: cannot write {} as {}: {}", o.spec_path, o.to, e.what())};
+    }
+    write_output(o, text);
     return exit_ok;
 }
 
@@ -45,12 +52,12 @@ int run_convert(const convert_options& o) {
 
 void add_convert_command(CLI::App& app, std::function<int()>& run) {
     auto o = std::make_shared<convert_options>();
-    CLI::App* cmd = app.add_subcommand("convert", "write the spec as slugsin or structuredslugs; exit code 0");
+    CLI::App* cmd = app.add_subcommand("convert", "write the spec as slugsin, structuredslugs or spc (gr1c); exit code 0");
     add_spec_options(*cmd, o->spec_path, o->format);
     cmd->add_option("--to", o->to, "the format to write (slugsin: integers as bits; an LTLMoP location in LTLMoP's "
                                    "region bit encoding)")
         ->required()
-        ->check(CLI::IsMember({"slugsin", "structuredslugs"}));
+        ->check(CLI::IsMember({"slugsin", "structuredslugs", "spc"}));
     cmd->add_option("-o,--output", o->output, "write the spec to this file (atomically) instead of stdout");
     cmd->add_flag("-q,--quiet", o->quiet, "print no warnings");
     cmd->callback([o, &run] { run = [o] { return run_convert(*o); }; });
