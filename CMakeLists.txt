@@ -64,6 +64,7 @@ add_library(gr1x_lib
   src/analyze/core.cpp
   src/analyze/explain.cpp
   src/generate/families.cpp
+  src/play/play.cpp
 )
 add_library(gr1x::gr1x ALIAS gr1x_lib)
 target_compile_features(gr1x_lib PUBLIC cxx_std_20)
@@ -93,6 +94,7 @@ target_sources(gr1x_lib PUBLIC FILE_SET HEADERS BASE_DIRS include FILES
   include/gr1x/spec_writer.hpp
   include/gr1x/analyze.hpp
   include/gr1x/generate.hpp
+  include/gr1x/play.hpp
 )
 # The library is gr1x::gr1x (libgr1x); the plain name `gr1x` is the command-line tool.
 set_target_properties(gr1x_lib PROPERTIES OUTPUT_NAME gr1x EXPORT_NAME gr1x VERSION ${PROJECT_VERSION}

@@ -128,4 +128,12 @@ std::vector<conjunct_ref> minimal_core(const spec& s, const std::vector<conjunct
 /// are at their lowest values.
 explanation explain_system_failure(const spec& s, init_mode mode);
 
+/// Why a move is impossible: a minimal set of the conjuncts of `sec` (by deletion, in index
+/// order; the other sections stay whole) under which it still is. SYS_TRANS: the environment's
+/// move to the inputs of `inputs` from the full valuation `state` has no legal reply;
+/// ENV_TRANS: `state` has no legal environment move at all; SYS_INIT: the initial inputs of
+/// `inputs` have no allowed initial output (`state` is not read). Throws usage_error when
+/// the move is not blocked or `sec` is another section.
+std::vector<conjunct_ref> blocking_conjuncts(const spec& s, section sec, const valuation& state, const valuation& inputs);
+
 }  // namespace gr1x

@@ -20,6 +20,7 @@
 #include <gr1x/spec.hpp>
 #include <gr1x/spec_writer.hpp>
 #include <gr1x/state_set.hpp>
+#include <gr1x/play.hpp>
 #include <gr1x/stepper.hpp>
 #include <gr1x/strategy.hpp>
 #include <gr1x/strategy_io.hpp>

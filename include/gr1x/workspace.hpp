@@ -76,6 +76,8 @@ struct workspace {
     std::optional<std::uint32_t> find_region(std::string_view name) const;
     /// The locations that make up region `r` (in location order).
     std::vector<std::uint32_t> locations_of(std::uint32_t r) const;
+    /// How a person reads location `k`: "porch (p3)", "free space (p9)", "kitchen+dining (p5)".
+    std::string location_label(std::uint32_t k) const;
 };
 
 struct workspace_result {

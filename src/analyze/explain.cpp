@@ -39,23 +39,6 @@ valuation inputs_over(const state_layout& l, std::span<const std::uint64_t> stat
     return v;
 }
 
-// A minimal set of the conjuncts of `sec` under which `blocked` still holds, by deletion in
-// index order; the other sections stay whole. Each test builds a stepper of the restricted
-// spec, so the formulas are evaluated by the same code that built the game.
-std::vector<conjunct_ref> blocking_set(const spec& s, section sec, const std::function<bool(stepper&)>& blocked) {
-    std::set<std::uint32_t> kept;
-    for (std::uint32_t k = 0; k < s[sec].size(); ++k) kept.insert(k);
-    for (std::uint32_t k = 0; k < s[sec].size(); ++k) {
-        kept.erase(k);
-        const spec r = restrict_spec(s, [&](conjunct_ref c) { return c.in != sec || kept.contains(c.index); });
-        stepper steps(r);
-        if (!blocked(steps)) kept.insert(k);
-    }
-    std::vector<conjunct_ref> out;
-    for (std::uint32_t k : kept) out.push_back({sec, k});
-    return out;
-}
-
 // Deadlock: the environment forces the system, from a losing initial choice, into a state
 // where one of its moves has no legal reply. Returns false when it cannot (a livelock).
 bool explain_deadlock(const spec& s, const game& g, const counter_data& data, init_mode mode, explanation& out) {
@@ -74,11 +57,7 @@ bool explain_deadlock(const spec& s, const game& g, const counter_data& data, in
             // An allowed input with no allowed initial output: the system is stuck at once, and
             // SYS_INIT is to blame.
             out.final_inputs = values_of(l, group.inputs);
-            out.blocking = blocking_set(s, section::sys_init, [&](stepper& r) {
-                for (const stepper::initial_group& other : r.initial_groups())
-                    if (other.inputs == group.inputs) return other.states.empty();
-                return false;
-            });
+            out.blocking = blocking_conjuncts(s, section::sys_init, out.final_inputs, out.final_inputs);
             return true;
         }
         // Under `all` the environment chooses the state too, so the nearest unsafe one counts;
@@ -120,11 +99,7 @@ bool explain_deadlock(const spec& s, const game& g, const counter_data& data, in
         if (chosen == moves.end()) throw internal_error("no move keeps forcing the deadlock");
         if (chosen->replies.empty()) {
             out.final_inputs = inputs_over(l, current, chosen->inputs);
-            out.blocking = blocking_set(s, section::sys_trans, [&](stepper& r) {
-                for (const stepper::move& m : r.moves(current))
-                    if (m.inputs == chosen->inputs) return m.replies.empty();
-                return false;
-            });
+            out.blocking = blocking_conjuncts(s, section::sys_trans, values_of(l, current), out.final_inputs);
             return true;
         }
         // The system's reply that stays away from the deadlock longest (the first such), so
@@ -191,6 +166,40 @@ void explain_livelock(const spec& s, const game& g, const solve_result& solved, 
 }
 
 }  // namespace
+
+std::vector<conjunct_ref> blocking_conjuncts(const spec& s, section sec, const valuation& state, const valuation& inputs) {
+    if (sec != section::sys_init && sec != section::sys_trans && sec != section::env_trans)
+        throw usage_error("blocking_conjuncts: only SYS_INIT, SYS_TRANS and ENV_TRANS can block a move");
+    stepper full(s);
+    const packed now = detail::packed_of(full.layout(), state, [](std::uint32_t) { return true; });
+    const packed x = detail::packed_of(full.layout(), inputs, [&](std::uint32_t v) { return s.variables[v].owner == player::env; });
+    auto blocked = [&](stepper& r) {
+        if (sec == section::sys_init) {
+            for (const stepper::initial_group& group : r.initial_groups())
+                if (group.inputs == x) return group.states.empty();
+            return false;
+        }
+        const std::vector<stepper::move> moves = r.moves(now);
+        if (sec == section::env_trans) return moves.empty();
+        for (const stepper::move& m : moves)
+            if (m.inputs == x) return m.replies.empty();
+        return false;
+    };
+    if (!blocked(full)) throw usage_error("blocking_conjuncts: the move is not blocked");
+    // By deletion in index order; the other sections stay whole. Each test builds a stepper of
+    // the restricted spec, so the formulas are evaluated by the same code that built the game.
+    std::set<std::uint32_t> kept;
+    for (std::uint32_t k = 0; k < s[sec].size(); ++k) kept.insert(k);
+    for (std::uint32_t k = 0; k < s[sec].size(); ++k) {
+        kept.erase(k);
+        const spec r = restrict_spec(s, [&](conjunct_ref c) { return c.in != sec || kept.contains(c.index); });
+        stepper steps(r);
+        if (!blocked(steps)) kept.insert(k);
+    }
+    std::vector<conjunct_ref> out;
+    for (std::uint32_t k : kept) out.push_back({sec, k});
+    return out;
+}
 
 explanation explain_system_failure(const spec& s, init_mode mode) {
     const game g = compile(s);

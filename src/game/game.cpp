@@ -72,9 +72,18 @@ void game::build_graph(game_parts& p) {
     f.m_rowstart.resize(std::size_t{nodes} + 1);
     for (std::uint32_t s = 0; s <= num_states_; ++s) f.m_rowstart[s] = p.choice_begin[s];
     for (std::uint32_t c = 1; c <= num_choices_; ++c) f.m_rowstart[num_states_ + c] = num_choices_ + p.reply_begin[c];
-    // The replies' buffer becomes the column array (no copy when it has room for the choices).
-    f.m_column = std::move(p.reply_target);
-    f.m_column.insert(f.m_column.begin(), num_choices_, 0);
+    // The replies' buffer becomes the column array when it has room for the choices; otherwise
+    // an exact-size copy (vector::insert would double the capacity, ~2.5 bytes per edge wasted).
+    const std::size_t columns = std::size_t{num_choices_} + num_replies_;
+    if (p.reply_target.capacity() >= columns) {
+        f.m_column = std::move(p.reply_target);
+        f.m_column.insert(f.m_column.begin(), num_choices_, 0);
+    } else {
+        f.m_column.reserve(columns);
+        f.m_column.resize(num_choices_);
+        f.m_column.insert(f.m_column.end(), p.reply_target.begin(), p.reply_target.end());
+        std::vector<node_id>().swap(p.reply_target);
+    }
     for (std::uint32_t c = 0; c < num_choices_; ++c) f.m_column[c] = num_states_ + c;
 
     auto& b = graph_.m_backward;

@@ -214,13 +214,6 @@ private:
         return out;
     }
 
-    // "porch (p3)", "free space (p9)", "kitchen+dining (p5)".
-    static std::string location_label(const workspace& map, std::uint32_t k) {
-        std::string regions;
-        for (std::uint32_t r : map.locations[k].regions) regions += (regions.empty() ? "" : "+") + map.regions[r].name;
-        return (regions.empty() ? "free space" : regions) + " (" + map.locations[k].name + ")";
-    }
-
     // LTLMoP's topology (§b.6): from each location the robot stays or moves to a neighbour.
     void add_topology(const std::vector<std::vector<std::uint32_t>>& neighbours) {
         const workspace& map = *result_.workspace;
@@ -229,8 +222,8 @@ private:
         for (std::uint32_t k = 0; k < neighbours.size(); ++k) {
             std::vector<std::uint32_t> reachable = neighbours[k];
             reachable.push_back(k);
-            std::string text = "topology: from " + location_label(map, k) + " stay";
-            for (std::uint32_t j : neighbours[k]) text += (j == neighbours[k].front() ? " or move to " : ", ") + location_label(map, j);
+            std::string text = "topology: from " + map.location_label(k) + " stay";
+            for (std::uint32_t j : neighbours[k]) text += (j == neighbours[k].front() ? " or move to " : ", ") + map.location_label(j);
             spec_[section::sys_trans].push_back(
                 {spec_.exprs.implication(at_location(spec_, var, k, false), at_any_location(spec_, var, reachable, true)), where, text});
         }

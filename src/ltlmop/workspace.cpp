@@ -46,6 +46,12 @@ std::vector<std::uint32_t> workspace::locations_of(std::uint32_t r) const {
     return out;
 }
 
+std::string workspace::location_label(std::uint32_t k) const {
+    std::string names;
+    for (std::uint32_t r : locations.at(k).regions) names += (names.empty() ? "" : "+") + regions[r].name;
+    return (names.empty() ? "free space" : names) + " (" + locations[k].name + ")";
+}
+
 namespace {
 
 using detail::text_header;

@@ -54,6 +54,15 @@ inline std::vector<std::int64_t> values_of(const state_layout& layout, std::span
     return v;
 }
 
+/// Packs the values of the variables `wanted` accepts (the others stay 0).
+template <class Wanted>
+packed packed_of(const state_layout& layout, const std::vector<std::int64_t>& values, Wanted&& wanted) {
+    packed out(layout.words, 0);
+    for (std::uint32_t var = 0; var < layout.variables.size(); ++var)
+        if (wanted(var)) layout.store(out, var, values[var]);
+    return out;
+}
+
 /// The k-th valuation of a list of packed valuations, `w` words each.
 inline std::span<const std::uint64_t> item(const packed& list, std::size_t k, std::uint32_t w) {
     return std::span<const std::uint64_t>(list).subspan(k * w, w);

@@ -2,6 +2,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "sentences.hpp"
 
 #include <gr1x/analyze.hpp>
 
@@ -21,27 +22,6 @@ struct analyze_command_options : common_options {
     bool no_explanation = false;
 };
 
-// A blamed sentence: one per source line (a sentence may make several conjuncts); all the
-// topology conjuncts of an LTLMoP map are one entry, "(topology)".
-struct sentence {
-    std::string file;
-    std::uint32_t line = 0;
-    std::string text;
-    std::uint32_t spec_line = 0;
-};
-
-std::vector<sentence> sentences_of(const spec& s, const std::vector<conjunct_ref>& refs) {
-    std::vector<sentence> out;
-    std::set<std::pair<std::string, std::uint32_t>> seen;
-    for (const conjunct_ref& r : refs) {
-        const conjunct& c = s[r.in][r.index];
-        const bool topology = c.where.line == 0 && c.text.starts_with("topology:");
-        if (!seen.insert({c.where.file, topology ? 0 : c.where.line}).second && (topology || c.where.line != 0)) continue;
-        out.push_back({c.where.file, c.where.line, topology ? "(topology)" : c.text, c.spec_line});
-    }
-    return out;
-}
-
 std::string category(const finding& f) {
     const std::string who = f.who == player::sys ? "system" : "environment";
     switch (f.code) {
@@ -55,39 +35,6 @@ std::string category(const finding& f) {
         case finding_code::goal_unrealizable: return who + " unrealizable (livelock)";
     }
     return who;
-}
-
-// "location=deck (p7), person, radio": integers with their value (locations by their
-// regions), Booleans by name when true; inputs only when `inputs_only`.
-std::string describe(const loaded_spec& l, const valuation& v, bool inputs_only = false) {
-    std::string out;
-    for (std::uint32_t var = 0; var < l.spec.variables.size() && var < v.size(); ++var) {
-        const variable& x = l.spec.variables[var];
-        if (inputs_only && x.owner != player::env) continue;
-        std::string item;
-        if (l.location_variable == var && l.workspace) {
-            const map_location& at = l.workspace->locations[static_cast<std::size_t>(v[var])];
-            std::string regions;
-            for (std::uint32_t r : at.regions) regions += (regions.empty() ? "" : "+") + l.workspace->regions[r].name;
-            item = "in " + (regions.empty() ? "free space" : regions) + " (" + at.name + ")";
-        } else if (x.type == expr_type::integer) {
-            item = x.name + "=" + std::to_string(v[var]);
-        } else if (v[var] != 0) {
-            item = x.name;
-        }
-        if (!item.empty()) out += (out.empty() ? "" : ", ") + item;
-    }
-    return out.empty() ? "(nothing true)" : out;
-}
-
-json sentences_json(const std::vector<sentence>& list) {
-    json out = json::array();
-    for (const sentence& s : list) {
-        json j = {{"file", s.file}, {"line", s.line}, {"text", s.text}};
-        if (s.spec_line) j["spec_line"] = s.spec_line;
-        out.push_back(std::move(j));
-    }
-    return out;
 }
 
 json explanation_json(const loaded_spec& l, const explanation& e) {

@@ -22,6 +22,16 @@ void add_spec_options(CLI::App& command, std::string& spec_path, std::string& fo
 }
 
 void common_options::add_to(CLI::App& command, bool json_result) {
+    add_game_options(command);
+    command.add_flag("--all-variables", all_variables,
+                     "keep in the game states also the variables whose current value no formula reads "
+                     "(a larger game, the same verdict)");
+    if (json_result) command.add_flag("--json", json, "print the result as one JSON object");
+    command.add_option("-o,--output", output, "write the result to this file (atomically) instead of stdout");
+    command.add_flag("-q,--quiet", quiet, "print only the result, no sizes and no progress");
+}
+
+void common_options::add_game_options(CLI::App& command) {
     add_spec_options(command, spec_path, format);
     command.add_option("--init", init, "initial-state semantics: ae (every allowed input has a winning output; default "
                                        "for slugs formats) or all (every allowed state wins; default for ltlmop)")
@@ -32,12 +42,6 @@ void common_options::add_to(CLI::App& command, bool json_result) {
     command.add_option("--max-memory", max_memory_mib,
                        "stop with exit code 3 when the game would need more MiB than this; 0 = 3/4 of the RAM")
         ->default_val(0);
-    command.add_flag("--all-variables", all_variables,
-                     "keep in the game states also the variables whose current value no formula reads "
-                     "(a larger game, the same verdict)");
-    if (json_result) command.add_flag("--json", json, "print the result as one JSON object");
-    command.add_option("-o,--output", output, "write the result to this file (atomically) instead of stdout");
-    command.add_flag("-q,--quiet", quiet, "print only the result, no sizes and no progress");
 }
 
 gr1x::init_mode common_options::init_mode(input_format spec_format) const {

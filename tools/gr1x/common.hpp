@@ -45,6 +45,8 @@ struct common_options {
 
     /// Adds SPEC and the options every command that builds a game takes (--json when `json_result`).
     void add_to(CLI::App& command, bool json_result);
+    /// Adds SPEC, --format, --init, --threads, --max-states and --max-memory only.
+    void add_game_options(CLI::App& command);
     /// --init, or the default of the spec's format.
     gr1x::init_mode init_mode(input_format spec_format) const;
 };

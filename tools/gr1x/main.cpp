@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
     gr1x::cli::add_analyze_command(app, run);
     gr1x::cli::add_convert_command(app, run);
     gr1x::cli::add_generate_command(app, run);
+    gr1x::cli::add_play_command(app, run);
+    gr1x::cli::add_serve_command(app, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
