@@ -1,6 +1,7 @@
 #include "compile/enumerator.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <iterator>
 #include <numeric>
 
@@ -20,6 +21,82 @@ constexpr std::uint32_t small_search_bits = 12;
 constexpr std::size_t answer_trial = 4096;
 
 std::uint64_t mix(std::uint64_t h, std::uint64_t x) { return (h ^ x) * 0x100000001b3ULL + 0x9e3779b97f4a7c15ULL; }
+
+// Bit-parallel evaluation for search(): lane i of a table is the value of a program under the
+// assignment that gives vars[j] bit (k - 1 - j) of i (k = vars.size()), so the lanes run in the
+// order search() enumerates (vars[0] slowest, 0 before 1). Only for programs of Boolean
+// operators over Boolean slots, the shape bit-blasted specs have: one pass over the program
+// decides every assignment at once.
+class lane_tables {
+public:
+    static bool applies(const program& p) {
+        return std::all_of(p.code.begin(), p.code.end(), [](const instruction& in) {
+            switch (in.op) {
+                case opcode::constant: return in.value == 0 || in.value == 1;
+                case opcode::load:
+                case opcode::negation:
+                case opcode::conjunction:
+                case opcode::disjunction:
+                case opcode::exclusive_or: return true;
+                default: return false;
+            }
+        });
+    }
+
+    explicit lane_tables(const std::vector<slot_id>& vars) : vars_(vars), words_(vars.size() <= 6 ? 1 : std::size_t{1} << (vars.size() - 6)) {
+        const std::size_t lanes = std::size_t{1} << vars.size();
+        last_mask_ = lanes >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << lanes) - 1;
+        all_.assign(words_, ~std::uint64_t{0});
+        all_.back() &= last_mask_;
+    }
+
+    /// ANDs the table of `p` into the running conjunction.
+    void conjoin(const program& p) {
+        regs_.resize(p.code.size() * words_);
+        for (std::size_t i = 0; i < p.code.size(); ++i) {
+            const instruction& in = p.code[i];
+            std::uint64_t* out = &regs_[i * words_];
+            const std::uint64_t* a = &regs_[in.a * words_];
+            const std::uint64_t* b = &regs_[in.b * words_];
+            for (std::size_t w = 0; w < words_; ++w) {
+                switch (in.op) {
+                    case opcode::constant: out[w] = in.value ? ~std::uint64_t{0} : 0; break;
+                    case opcode::load: out[w] = pattern(in.a, w); break;
+                    case opcode::negation: out[w] = ~a[w]; break;
+                    case opcode::conjunction: out[w] = a[w] & b[w]; break;
+                    case opcode::disjunction: out[w] = a[w] | b[w]; break;
+                    default: out[w] = a[w] ^ b[w]; break;
+                }
+            }
+        }
+        const std::uint64_t* result = &regs_[(p.code.size() - 1) * words_];
+        for (std::size_t w = 0; w < words_; ++w) all_[w] &= result[w];
+    }
+
+    /// Calls f(lane) for every lane of the conjunction that holds, in order.
+    template <class F>
+    void for_each_lane(F&& f) const {
+        for (std::size_t w = 0; w < words_; ++w)
+            for (std::uint64_t bits = all_[w]; bits != 0; bits &= bits - 1)
+                f(w * 64 + static_cast<std::size_t>(std::countr_zero(bits)));
+    }
+
+private:
+    // Word w of the lanes of slot s: bit b = k - 1 - j of the lane index, for s = vars[j].
+    std::uint64_t pattern(slot_id s, std::size_t w) const {
+        static constexpr std::uint64_t low_bits[6] = {0xAAAAAAAAAAAAAAAAULL, 0xCCCCCCCCCCCCCCCCULL, 0xF0F0F0F0F0F0F0F0ULL,
+                                                      0xFF00FF00FF00FF00ULL, 0xFFFF0000FFFF0000ULL, 0xFFFFFFFF00000000ULL};
+        const auto j = static_cast<std::size_t>(std::lower_bound(vars_.begin(), vars_.end(), s) - vars_.begin());
+        const std::size_t b = vars_.size() - 1 - j;
+        return b < 6 ? low_bits[b] : ((w >> (b - 6)) & 1U ? ~std::uint64_t{0} : 0);
+    }
+
+    const std::vector<slot_id>& vars_;
+    std::size_t words_;
+    std::uint64_t last_mask_ = 0;
+    std::vector<std::uint64_t> all_;
+    std::vector<std::uint64_t> regs_;
+};
 
 }  // namespace
 
@@ -185,6 +262,19 @@ void section_solver::append_product(std::span<const std::span<const std::uint64_
 void section_solver::search(workspace& ws, std::span<interval> slots, const std::vector<slot_id>& vars,
                             const std::vector<std::uint32_t>& ids, std::vector<std::uint64_t>& solutions) const {
     const std::size_t n = vars.size();
+    const std::uint32_t w = layout_.words;
+    if (std::all_of(ids.begin(), ids.end(), [&](std::uint32_t r) { return lane_tables::applies(ws.residuals[r]); })) {
+        lane_tables tables(vars);
+        for (std::uint32_t r : ids) tables.conjoin(ws.residuals[r]);
+        tables.for_each_lane([&](std::size_t lane) {
+            const std::size_t at = solutions.size();
+            solutions.resize(at + w, 0);
+            for (std::size_t j = 0; j < n; ++j)
+                layout_.store(std::span(solutions).subspan(at, w), vars[j] % num_vars_,
+                              static_cast<std::int64_t>((lane >> (n - 1 - j)) & 1U));
+        });
+        return;
+    }
     // deciding[k]: the residuals whose last slot is vars[k]. Checking a residual only once all
     // its slots are narrowed costs less than it loses: with few open bits, pruning earlier on
     // partly known values rarely decides anything.
@@ -194,7 +284,6 @@ void section_solver::search(workspace& ws, std::span<interval> slots, const std:
             if (ws.residuals[r].support.back() == vars[k]) deciding[k].push_back(&ws.residuals[r]);
     std::vector<interval> domain(n);
     for (std::size_t k = 0; k < n; ++k) domain[k] = slots[vars[k]];
-    const std::uint32_t w = layout_.words;
     auto narrow = [&](auto& self, std::size_t k, std::int64_t lo, std::int64_t hi) -> void {
         if (k == n) {
             const std::size_t at = solutions.size();

@@ -104,12 +104,19 @@ interval evaluator::evaluate(const program& p, std::span<const interval> slots) 
 program specialize(const program& p, std::span<const interval> slots) {
     const std::size_t n = p.code.size();
     constexpr std::uint32_t none = ~std::uint32_t{0};
-    std::vector<interval> value(n);
-    std::vector<std::uint32_t> residual_of(n, none);  // index in `out.code`, none while constant
-    program out;
+    // Scratch reused across calls on this thread: the compiler calls this once per state and
+    // conjunct, and the allocations would cost as much as the work.
+    thread_local std::vector<interval> value;
+    thread_local std::vector<std::uint32_t> residual_of;  // index in `out`, none while constant
+    thread_local std::vector<instruction> out;
+    thread_local std::vector<std::uint8_t> live;
+    thread_local std::vector<std::uint32_t> renumber;
+    value.resize(n);
+    residual_of.assign(n, none);
+    out.clear();
     auto emit = [&](instruction in) {
-        out.code.push_back(in);
-        return static_cast<std::uint32_t>(out.code.size() - 1);
+        out.push_back(in);
+        return static_cast<std::uint32_t>(out.size() - 1);
     };
     // The residual index of instruction i, materializing a decided value as a constant.
     auto operand = [&](std::uint32_t i) { return residual_of[i] != none ? residual_of[i] : emit({.value = value[i].low}); };
@@ -138,8 +145,8 @@ program specialize(const program& p, std::span<const interval> slots) {
             const std::uint32_t other = residual_of[x_decided ? in.b : in.a];
             const bool flips = (x_decided ? x.low : y.low) == 1;
             residual_of[i] = flips ? emit({.op = opcode::negation, .a = other}) : other;
-        } else if (in.op == opcode::negation && out.code[residual_of[in.a]].op == opcode::negation) {
-            residual_of[i] = out.code[residual_of[in.a]].a;
+        } else if (in.op == opcode::negation && out[residual_of[in.a]].op == opcode::negation) {
+            residual_of[i] = out[residual_of[in.a]].a;
         } else {
             instruction r{.op = in.op, .a = operand(in.a)};
             if (in.op != opcode::negation) r.b = operand(in.b);
@@ -150,20 +157,23 @@ program specialize(const program& p, std::span<const interval> slots) {
 
     // Keep only what the root needs, in the same order.
     const std::uint32_t root = residual_of[n - 1];
-    std::vector<bool> live(out.code.size(), false);
-    live[root] = true;
+    live.assign(out.size(), 0);
+    live[root] = 1;
+    std::size_t live_count = 0;
     for (std::uint32_t i = root + 1; i-- > 0;) {
         if (!live[i]) continue;
-        const instruction& in = out.code[i];
+        ++live_count;
+        const instruction& in = out[i];
         if (in.op == opcode::constant || in.op == opcode::load) continue;
-        live[in.a] = true;
-        if (in.op != opcode::negation) live[in.b] = true;
+        live[in.a] = 1;
+        if (in.op != opcode::negation) live[in.b] = 1;
     }
     program compact;
-    std::vector<std::uint32_t> renumber(out.code.size(), none);
+    compact.code.reserve(live_count);
+    renumber.assign(out.size(), none);
     for (std::uint32_t i = 0; i <= root; ++i) {
         if (!live[i]) continue;
-        instruction in = out.code[i];
+        instruction in = out[i];
         if (in.op != opcode::constant && in.op != opcode::load) {
             in.a = renumber[in.a];
             if (in.op != opcode::negation) in.b = renumber[in.b];

@@ -14,6 +14,7 @@ void add_convert_command(CLI::App& app, std::function<int()>& run);
 void add_analyze_command(CLI::App& app, std::function<int()>& run);
 void add_generate_command(CLI::App& app, std::function<int()>& run);
 void add_play_command(CLI::App& app, std::function<int()>& run);
-void add_serve_command(CLI::App& app, std::function<int()>& run);
+/// `gr1x serve`: runs the helper gr1x-serve with the same command line (`argv` of main).
+void add_serve_command(CLI::App& app, std::function<int()>& run, char** argv);
 
 }  // namespace gr1x::cli

@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
     gr1x::cli::add_convert_command(app, run);
     gr1x::cli::add_generate_command(app, run);
     gr1x::cli::add_play_command(app, run);
-    gr1x::cli::add_serve_command(app, run);
+    gr1x::cli::add_serve_command(app, run, argv);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -8,11 +8,13 @@
 //   POST   /api/sessions/ID          a request {"op": "check"|"choose"|"undo"|"restart"|"state", ...}
 //   DELETE /api/sessions/ID          ends it
 // Errors are {"error": MESSAGE, ...} with a 4xx status, and change nothing.
+//
+// This file alone links cpp-httplib (and through it OpenSSL, whose loading costs every process
+// about 2 ms): it is built into the helper executable gr1x-serve, which `gr1x serve` runs.
 
-#include "commands.hpp"
-#include "common.hpp"
-#include "play_view.hpp"
 #include "play_page.hpp"
+#include "play_view.hpp"
+#include "serve.hpp"
 
 #include <fmt/core.h>
 #include <httplib.h>
@@ -24,12 +26,6 @@
 
 namespace gr1x::cli {
 namespace {
-
-struct serve_options : common_options {
-    std::string host = "127.0.0.1";
-    int port = 8080;
-    std::size_t max_sessions = 64;
-};
 
 class session_store {
 public:
@@ -78,7 +74,7 @@ void reply_error(httplib::Response& res, const bad_request& e) {
     reply(res, e.status, body);
 }
 
-int run_serve(const serve_options& o) {
+int serve(const serve_options& o) {
     const play_setup setup = load_play(o);
     const json game = game_json(setup);
     session_store store(setup, o.max_sessions);
@@ -124,18 +120,6 @@ int run_serve(const serve_options& o) {
 
 }  // namespace
 
-void add_serve_command(CLI::App& app, std::function<int()>& run) {
-    auto o = std::make_shared<serve_options>();
-    CLI::App* cmd = app.add_subcommand("serve", "play the game of 'gr1x play' in a browser, on the region map when the spec has one");
-    o->add_game_options(*cmd);
-    cmd->add_option("--host", o->host, "address to listen on")->capture_default_str();
-    cmd->add_option("--port", o->port, "port to listen on; 0 picks a free one (the URL is printed)")
-        ->capture_default_str()
-        ->check(CLI::Range(0, 65535));
-    cmd->add_option("--max-sessions", o->max_sessions, "sessions open at once; more are refused with HTTP 503")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 100000));
-    cmd->callback([o, &run] { run = [o] { return run_serve(*o); }; });
-}
+int run_serve(const serve_options& o) { return serve(o); }
 
 }  // namespace gr1x::cli
