@@ -155,19 +155,24 @@ def plot(rows, tools, target):
         fig.savefig(target)
         return True
     if shutil.which("gnuplot"):
+        # Two panels (time, memory); a colour per family, a dash pattern per tool.
         with tempfile.TemporaryDirectory() as folder:
-            series = []
-            for family in families:
-                for tool in tools:
+            series = {"time": [], "memory": []}
+            for fi, family in enumerate(families):
+                for ti, tool in enumerate(tools):
                     data = os.path.join(folder, f"{family}_{tool}.dat")
                     with open(data, "w") as f:
                         for r in sorted(rows, key=lambda r: r["states"] or 0):
                             if r["family"] == family and r.get(f"{tool}_median_s") is not None and r["states"]:
-                                f.write(f"{r['states']} {r[f'{tool}_median_s']}\n")
-                    series.append(f"'{data}' using 1:2 with linespoints title '{family} {tool}'")
-            script = (f"set terminal {'svg' if target.endswith('.svg') else 'pngcairo'}; set output '{target}';"
-                      "set logscale xy; set xlabel 'game states (gr1x)'; set ylabel 'wall seconds (median)';"
-                      f"plot {', '.join(series)}")
+                                f.write(f"{r['states']} {r[f'{tool}_median_s']} {r[f'{tool}_rss_kib'] / 1024}\n")
+                    style = f"with linespoints lc {fi + 1} dt {ti + 1} pt {ti + 5} title '{family} {tool}'"
+                    series["time"].append(f"'{data}' using 1:2 {style}")
+                    series["memory"].append(f"'{data}' using 1:3 {style}")
+            svg = target.endswith(".svg")
+            script = (f"set terminal {'svg' if svg else 'pngcairo'} size 1200,480; set output '{target}';"
+                      "set multiplot layout 1,2; set logscale xy; set xlabel 'game states (gr1x)'; set key left top font ',8';"
+                      f"set ylabel 'wall seconds (median)'; plot {', '.join(series['time'])};"
+                      f"set ylabel 'peak RSS MiB'; plot {', '.join(series['memory'])}; unset multiplot")
             subprocess.run(["gnuplot", "-e", script], check=True)
         return True
     return False
