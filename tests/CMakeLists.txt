@@ -53,7 +53,8 @@ find_program(GR1X_NODE node)
 if(GR1X_NODE)
   add_test(NAME browser_play
            COMMAND ${GR1X_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/play_test.mjs $<TARGET_FILE:gr1x>
-                   ${PROJECT_SOURCE_DIR}/specs/paper/listing2_unrealizable.spec ${CMAKE_BINARY_DIR}/screenshots)
+                   ${PROJECT_SOURCE_DIR}/specs/paper/listing2_unrealizable.spec
+                   ${PROJECT_SOURCE_DIR}/specs/slugs/delivery.structuredslugs ${CMAKE_BINARY_DIR}/screenshots)
   set_tests_properties(browser_play PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 

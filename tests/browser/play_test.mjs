@@ -2,14 +2,17 @@
 // on Listing 2 by clicking the map, checks the blacked-out regions and the error of an illegal
 // click, and saves a screenshot of each step.
 //
-// Usage: node play_test.mjs GR1X SPEC SCREENSHOT_DIR
+// Then, on a spec without a map where the person plays the environment, checks the panel of
+// variables and plays one step with the input controls.
+//
+// Usage: node play_test.mjs GR1X SPEC MAPLESS_SPEC SCREENSHOT_DIR
 // Exit codes: 0 passed, 1 failed, 77 skipped (no Chromium or no playwright-core installed).
 
 import { spawn } from "node:child_process";
 import { existsSync, mkdirSync } from "node:fs";
 import path from "node:path";
 
-const [gr1x, spec, shots] = process.argv.slice(2);
+const [gr1x, spec, maplessSpec, shots] = process.argv.slice(2);
 const chromiumPath = process.env.CHROMIUM || "/usr/bin/chromium";
 if (!existsSync(chromiumPath)) {
   console.log(`SKIP: no Chromium at ${chromiumPath} (set CHROMIUM)`);
@@ -32,8 +35,8 @@ function expect(condition, message) {
 }
 
 // Starts the server on a free port and resolves to its URL.
-function startServer() {
-  const child = spawn(gr1x, ["serve", spec, "--port", "0"], { stdio: ["ignore", "pipe", "inherit"] });
+function startServer(file) {
+  const child = spawn(gr1x, ["serve", file, "--port", "0"], { stdio: ["ignore", "pipe", "inherit"] });
   return new Promise((resolve, reject) => {
     let out = "";
     child.stdout.on("data", (d) => {
@@ -45,7 +48,8 @@ function startServer() {
   });
 }
 
-const { child, url } = await startServer();
+const { child, url } = await startServer(spec);
+const mapless = await startServer(maplessSpec);
 const browser = await chromium.launch({ executablePath: chromiumPath, headless: true, args: ["--no-sandbox"] });
 let failed = false;
 try {
@@ -118,12 +122,29 @@ try {
   await page.click("#restart");
   await waitForStep(0);
   expect(errors.length === 0, `errors in the page: ${errors.join("; ")}`);
-  console.log(`PASS: Fig. 4 played in the browser; screenshots in ${shots}`);
+
+  // Without a map: a panel of variables; the person plays the environment's input.
+  const panel = await browser.newPage({ viewport: { width: 1200, height: 700 } });
+  panel.on("pageerror", (e) => errors.push(e.message));
+  await panel.goto(mapless.url);
+  await panel.waitForFunction(() => document.getElementById("step").textContent === "0");
+  expect(!(await panel.isVisible("#map")), "no map is drawn for a spec without one");
+  expect((await panel.textContent("#variables")).includes("door_open = False"), "the panel lists the variables");
+  expect((await panel.textContent("#role")).includes("environment"), "the person plays the environment");
+  await panel.click('#controls [data-variable="door_open"]');
+  await panel.waitForFunction(() => document.querySelector('#controls [data-variable="door_open"]').classList.contains("on"));
+  await panel.click("#execute");
+  await panel.waitForFunction(() => document.getElementById("step").textContent === "1");
+  expect((await panel.textContent("#variables")).includes("door_open = True"), "the move was played");
+  await panel.screenshot({ path: path.join(shots, "mapless_step1.png") });
+  expect(errors.length === 0, `errors in the page: ${errors.join("; ")}`);
+  console.log(`PASS: Fig. 4 played in the browser, and a step without a map; screenshots in ${shots}`);
 } catch (e) {
   failed = true;
   console.error(`FAIL: ${e.message}`);
 } finally {
   await browser.close();
   child.kill();
+  mapless.child.kill();
 }
 process.exit(failed ? 1 : 0);
