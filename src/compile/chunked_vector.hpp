@@ -16,7 +16,7 @@ public:
     const T& operator[](std::size_t i) const { return chunks_[i / chunk][i % chunk]; }
 
     void push_back(const T& value) {
-        if (size_ == chunks_.size() * chunk) chunks_.push_back(std::make_unique<T[]>(chunk));
+        if (size_ == chunks_.size() * chunk) chunks_.push_back(std::make_unique_for_overwrite<T[]>(chunk));
         chunks_[size_ / chunk][size_ % chunk] = value;
         ++size_;
     }
