@@ -108,6 +108,8 @@ public:
 
 private:
     valuation with_person_values(const valuation& base, const valuation& draft) const;
+    /// Whether `choice` and `draft` give the person's variables (but `except`) the same values.
+    bool agrees(const valuation& choice, const valuation& draft, std::optional<std::uint32_t> except) const;
     std::optional<std::uint32_t> successor_for(const valuation& draft) const;
     const valuation& values(std::uint32_t node) const;
     const std::vector<std::uint32_t>& successors(std::uint32_t node) const;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <functional>
 #include <iterator>
 #include <numeric>
 
@@ -58,15 +59,13 @@ public:
             std::uint64_t* out = &regs_[i * words_];
             const std::uint64_t* a = &regs_[in.a * words_];
             const std::uint64_t* b = &regs_[in.b * words_];
-            for (std::size_t w = 0; w < words_; ++w) {
-                switch (in.op) {
-                    case opcode::constant: out[w] = in.value ? ~std::uint64_t{0} : 0; break;
-                    case opcode::load: out[w] = pattern(in.a, w); break;
-                    case opcode::negation: out[w] = ~a[w]; break;
-                    case opcode::conjunction: out[w] = a[w] & b[w]; break;
-                    case opcode::disjunction: out[w] = a[w] | b[w]; break;
-                    default: out[w] = a[w] ^ b[w]; break;
-                }
+            switch (in.op) {
+                case opcode::constant: std::fill(out, out + words_, in.value ? ~std::uint64_t{0} : 0); break;
+                case opcode::load: load(in.a, out); break;
+                case opcode::negation: std::transform(a, a + words_, out, [](std::uint64_t x) { return ~x; }); break;
+                case opcode::conjunction: std::transform(a, a + words_, b, out, std::bit_and<>()); break;
+                case opcode::disjunction: std::transform(a, a + words_, b, out, std::bit_or<>()); break;
+                default: std::transform(a, a + words_, b, out, std::bit_xor<>()); break;
             }
         }
         const std::uint64_t* result = &regs_[(p.code.size() - 1) * words_];
@@ -82,13 +81,13 @@ public:
     }
 
 private:
-    // Word w of the lanes of slot s: bit b = k - 1 - j of the lane index, for s = vars[j].
-    std::uint64_t pattern(slot_id s, std::size_t w) const {
+    // The lanes of slot s: bit b = k - 1 - j of the lane index, for s = vars[j].
+    void load(slot_id s, std::uint64_t* out) const {
         static constexpr std::uint64_t low_bits[6] = {0xAAAAAAAAAAAAAAAAULL, 0xCCCCCCCCCCCCCCCCULL, 0xF0F0F0F0F0F0F0F0ULL,
                                                       0xFF00FF00FF00FF00ULL, 0xFFFF0000FFFF0000ULL, 0xFFFFFFFF00000000ULL};
         const auto j = static_cast<std::size_t>(std::lower_bound(vars_.begin(), vars_.end(), s) - vars_.begin());
         const std::size_t b = vars_.size() - 1 - j;
-        return b < 6 ? low_bits[b] : ((w >> (b - 6)) & 1U ? ~std::uint64_t{0} : 0);
+        for (std::size_t w = 0; w < words_; ++w) out[w] = b < 6 ? low_bits[b] : ((w >> (b - 6)) & 1U ? ~std::uint64_t{0} : 0);
     }
 
     const std::vector<slot_id>& vars_;

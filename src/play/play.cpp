@@ -127,15 +127,16 @@ valuation play_session::with_person_values(const valuation& base, const valuatio
     return out;
 }
 
+bool play_session::agrees(const valuation& choice, const valuation& draft, std::optional<std::uint32_t> except) const {
+    for (std::uint32_t v = 0; v < choice.size(); ++v)
+        if (v != except && game_->spec().variables[v].owner == game_->person() && choice[v] != draft.at(v)) return false;
+    return true;
+}
+
 std::vector<std::int64_t> play_session::allowed_values(std::uint32_t var, const valuation& draft) const {
-    const player person = game_->person();
     std::set<std::int64_t> values;
-    for (const valuation& c : legal_choices()) {
-        bool agrees = true;
-        for (std::size_t v = 0; v < c.size() && agrees; ++v)
-            agrees = v == var || game_->spec().variables[v].owner != person || c[v] == draft.at(v);
-        if (agrees) values.insert(c[var]);
-    }
+    for (const valuation& c : legal_choices())
+        if (agrees(c, draft, var)) values.insert(c[var]);
     return {values.begin(), values.end()};
 }
 
@@ -148,14 +149,8 @@ std::vector<conjunct_ref> play_session::violations(const valuation& draft) const
 
 std::optional<std::uint32_t> play_session::successor_for(const valuation& draft) const {
     if (status() != play_status::ongoing) return std::nullopt;
-    const player person = game_->person();
-    auto matches = [&](const valuation& c) {
-        for (std::size_t v = 0; v < c.size(); ++v)
-            if (game_->spec().variables[v].owner == person && c[v] != draft.at(v)) return false;
-        return true;
-    };
     for (std::uint32_t t : successors(nodes_.back()))
-        if (matches(values(t))) return t;
+        if (agrees(values(t), draft, std::nullopt)) return t;
     return std::nullopt;
 }
 

@@ -39,6 +39,13 @@ json sentences(const play_setup& s, const std::vector<conjunct_ref>& refs) {
     return sentences_json(sentences_of(s.game->spec(), refs));
 }
 
+// "  line 31: If you are sensing person then do not kitchen", one line per sentence.
+std::string sentence_lines(const json& list) {
+    std::string out;
+    for (const json& x : list) out += fmt::format("  line {}: {}\n", x["line"].get<unsigned>(), x["text"].get<std::string>());
+    return out;
+}
+
 section goal_section(player p) { return p == player::env ? section::env_liveness : section::sys_liveness; }
 
 // The sentence of goal `goal` of `p`, or null for the implicit goal `true`.
@@ -285,9 +292,9 @@ std::string apply_command(const play_setup& s, play_state& p, const std::string&
         try {
             play_draft(s, p);
         } catch (const bad_request& e) {
-            std::string out = e.status == 422 ? "Invalid move because it violates:" : e.message;
-            if (e.details.contains("violations"))
-                for (const json& v : e.details["violations"]) out += fmt::format("\n  line {}: {}", v["line"].get<unsigned>(), v["text"].get<std::string>());
+            if (e.status != 422) return e.message;
+            std::string out = "Invalid move because it violates:\n" + sentence_lines(e.details["violations"]);
+            out.pop_back();  // the caller ends the message
             return out;
         }
         return "";
@@ -366,9 +373,7 @@ std::string screen(const play_setup& s, const play_state& p) {
         case play_status::deadlock: {
             out += robot ? "Checkmate: no possible system moves. These sentences leave the robot no legal reply:\n"
                          : "The environment has no legal move left. These sentences leave it none:\n";
-            for (const json& b : sentences(s, session.blocking()))
-                out += fmt::format("  line {}: {}\n", b["line"].get<unsigned>(), b["text"].get<std::string>());
-            return out + "Type undo or restart.\n";
+            return out + sentence_lines(sentences(s, session.blocking())) + "Type undo or restart.\n";
         }
         case play_status::livelock: {
             out += fmt::format("Livelock: the play is back where it was at step {}, and it can go round this cycle forever:\n",
@@ -379,8 +384,7 @@ std::string screen(const play_setup& s, const play_state& p) {
             const json unmet = sentences(s, goal_refs(s, person, session.unmet_goals()));
             out += unmet.empty() ? "Along it every one of your goals is met, but not every goal of the other side fails.\n"
                                  : "Along it you never reach:\n";
-            for (const json& g : unmet) out += fmt::format("  line {}: {}\n", g["line"].get<unsigned>(), g["text"].get<std::string>());
-            return out + "Type undo or restart.\n";
+            return out + sentence_lines(unmet) + "Type undo or restart.\n";
         }
         case play_status::ongoing: break;
     }
@@ -403,8 +407,7 @@ std::string screen(const play_setup& s, const play_state& p) {
     }
     const std::vector<conjunct_ref> broken = session.violations(p.draft);
     if (!broken.empty()) {
-        out += "Invalid move because it violates:\n";
-        for (const json& b : sentences(s, broken)) out += fmt::format("  line {}: {}\n", b["line"].get<unsigned>(), b["text"].get<std::string>());
+        out += "Invalid move because it violates:\n" + sentence_lines(sentences(s, broken));
     }
     return out;
 }
