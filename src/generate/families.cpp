@@ -46,6 +46,13 @@ struct slugs_text {
 
 std::string integer(const std::string& name, std::int64_t values) { return name + ":0..." + num(values - 1); }
 
+// The header every member carries: what it is, and which variant with why.
+std::vector<std::string> header(const std::string& what, bool unrealizable, const std::string& unrealizable_why,
+                                const std::string& realizable_why) {
+    return {what + ", " + (unrealizable ? "unrealizable: " + unrealizable_why : "realizable: " + realizable_why),
+            "written by gr1x generate"};
+}
+
 // The integer `v` changes by at most one per step.
 std::string one_step(const std::string& v) { return v + "' <= " + v + " + 1 & " + v + " <= " + v + "' + 1"; }
 
@@ -134,10 +141,8 @@ generated_spec gridworld(const parameter_values& p, const std::string&) {
         throw usage_error("gridworld: " + num(k) + " obstacles need a height of at least " + num(2 * k + 1) +
                           " (one lane per obstacle in the odd rows, the goal row above them), got " + num(h));
     slugs_text t;
-    t.comment = {"gridworld " + num(w) + " x " + num(h) + ", obstacles " + num(k) + ", " +
-                     (unrealizable ? "unrealizable: obstacles need not leave the robot's column"
-                                   : "realizable: each obstacle visits column 0 infinitely often"),
-                 "written by gr1x generate"};
+    t.comment = header("gridworld " + num(w) + " x " + num(h) + ", obstacles " + num(k), unrealizable,
+                       "obstacles need not leave the robot's column", "each obstacle visits column 0 infinitely often");
     t.output = {integer("x", w), integer("y", h)};
     t.sys_init = {"x = 0", "y = 0"};
     t.sys_trans = {one_step("x") + " & " + one_step("y"), "x' = x | y' = y"};
@@ -168,11 +173,10 @@ generated_spec patrol(const parameter_values& p, const std::string& region_file)
     const std::vector<std::string> rooms = numbered("room", 0, n), sensors = numbered("sensor", 0, k),
                                    actions = numbered("action", 0, a);
     auto closed = [&](std::int64_t j) { return (2 * j + 1) * n / (2 * k); };
-    const std::string what = unrealizable ? "unrealizable: sensor0 may close " + rooms[static_cast<std::size_t>(closed(0))] + " forever"
-                                          : "realizable: infinitely often no sensor is on";
-    const std::vector<std::string> comment = {
-        "patrol: rooms " + num(n) + " (a ring), sensors " + num(k) + ", actions " + num(a) + ", " + what,
-        "written by gr1x generate"};
+    const std::vector<std::string> comment =
+        header("patrol: rooms " + num(n) + " (a ring), sensors " + num(k) + ", actions " + num(a), unrealizable,
+               "sensor0 may close " + rooms[static_cast<std::size_t>(closed(0))] + " forever",
+               "infinitely often no sensor is on");
     std::vector<std::string> english = {"Env starts with false", "Robot starts in room0 with false"};
     slugs_text t;
     t.comment = comment;
@@ -234,11 +238,10 @@ generated_spec firefighting(const parameter_values& p, const std::string& region
     const bool unrealizable = p.at("unrealizable") != 0;
     std::vector<std::string> rooms = numbered("room", 1, n);
     rooms.insert(rooms.begin(), "porch");
-    const std::vector<std::string> comment = {
-        "the fire-fighting robot of Raman & Kress-Gazit in " + num(n) + " rooms, " +
-            (unrealizable ? "unrealizable: Example 2 (no assumption that the porch is free of persons)"
-                          : "realizable: Listing 1 with the rooms patrolled and the items dropped in the porch"),
-        "written by gr1x generate"};
+    const std::vector<std::string> comment =
+        header("the fire-fighting robot of Raman & Kress-Gazit in " + num(n) + " rooms", unrealizable,
+               "Example 2 (no assumption that the porch is free of persons)",
+               "Listing 1 with the rooms patrolled and the items dropped in the porch");
     std::vector<std::string> english = {"Env starts with false", "Robot starts in porch with false"};
     if (!unrealizable) english.push_back("If you were in porch then do not person");
     english.insert(english.end(),
@@ -289,10 +292,8 @@ generated_spec arbiter(const parameter_values& p, const std::string&) {
     const std::int64_t n = p.at("clients");
     const bool unrealizable = p.at("unrealizable") != 0;
     slugs_text t;
-    t.comment = {"the PPS arbiter with " + num(n) + " clients, " +
-                     (unrealizable ? "unrealizable: a request must be granted at the next step"
-                                   : "realizable: every request is eventually granted"),
-                 "written by gr1x generate"};
+    t.comment = header("the PPS arbiter with " + num(n) + " clients", unrealizable,
+                       "a request must be granted at the next step", "every request is eventually granted");
     const std::vector<std::string> r = numbered("r", 0, n), g = numbered("g", 0, n);
     t.input = r;
     t.output = g;
@@ -321,10 +322,8 @@ generated_spec lift(const parameter_values& p, const std::string&) {
     const std::int64_t n = p.at("floors");
     const bool unrealizable = p.at("unrealizable") != 0;
     slugs_text t;
-    t.comment = {"the PPS lift with " + num(n) + " floors, " +
-                     (unrealizable ? "unrealizable: a pressed button must be served at the next step"
-                                   : "realizable: every pressed button is eventually served"),
-                 "written by gr1x generate"};
+    t.comment = header("the PPS lift with " + num(n) + " floors", unrealizable,
+                       "a pressed button must be served at the next step", "every pressed button is eventually served");
     const std::vector<std::string> b = numbered("b", 0, n);
     t.input = b;
     t.output = {integer("floor", n)};
