@@ -13,6 +13,9 @@
 #include <tbb/parallel_pipeline.h>
 
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -110,6 +113,15 @@ private:
     std::vector<program> state_goals_, choice_goals_;
     std::vector<std::uint64_t> moves_, replies_;
 };
+
+// glibc keeps freed blocks of the heap mapped (the 4 MiB chunks of the reply array among them,
+// once its dynamic mmap threshold has grown past them); give them back before the graph's
+// arrays are allocated, where the peak comes.
+void release_freed_memory() {
+#ifdef __GLIBC__
+    malloc_trim(0);
+#endif
+}
 
 std::uint64_t physical_memory() {
     const long pages = sysconf(_SC_PHYS_PAGES);
@@ -339,6 +351,7 @@ private:
         }
         // The graph puts the choice edges in front of the replies: leave room for them.
         reply_targets_.move_into(parts_.reply_target, parts_.reply_begin.size() - 1);
+        release_freed_memory();
         return game(std::move(parts_));
     }
 

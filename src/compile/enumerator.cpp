@@ -13,8 +13,8 @@ constexpr std::uint32_t residual_true = 0;
 constexpr std::uint32_t residual_false = 1;
 
 // Caches are dropped wholesale once they hold this much; they only speed things up.
-constexpr std::size_t max_residuals = 1 << 20;
-constexpr std::size_t max_cached_words = std::size_t{1} << 23;
+constexpr std::size_t max_residuals = 1 << 14;
+constexpr std::size_t max_cached_words = std::size_t{1} << 16;
 // Components with at most this many open bits are searched directly, larger ones by
 // specializing (see solutions_of).
 constexpr std::uint32_t small_search_bits = 12;
@@ -138,12 +138,6 @@ std::size_t section_solver::workspace::code_hash::operator()(const std::vector<i
     return h;
 }
 
-std::size_t section_solver::workspace::ids_hash::operator()(const std::vector<std::uint32_t>& ids) const {
-    std::uint64_t h = ids.size();
-    for (std::uint32_t id : ids) h = mix(h, id);
-    return h;
-}
-
 std::uint32_t section_solver::workspace::intern(program&& p) {
     if (p.is_constant()) return p.code[0].value != 0 ? residual_true : residual_false;
     auto [it, inserted] = residual_ids.try_emplace(p.code, static_cast<std::uint32_t>(residuals.size()));
@@ -152,7 +146,7 @@ std::uint32_t section_solver::workspace::intern(program&& p) {
 }
 
 void section_solver::workspace::trim() {
-    if (residuals.size() < max_residuals && cached_words < max_cached_words) return;
+    if (residuals.size() < max_residuals && component_solutions.words() + answers.words() < max_cached_words) return;
     // Residual ids change, so everything that refers to them goes too (prepare() runs again
     // before the next solve, see section_solver::prepare).
     residuals.resize(2);
@@ -160,7 +154,6 @@ void section_solver::workspace::trim() {
     for (residual_cache& c : by_known_values) c.clear();
     component_solutions.clear();
     answers.clear();
-    cached_words = 0;
 }
 
 std::uint32_t section_solver::find(std::vector<std::uint32_t>& parent, std::uint32_t x) {
@@ -357,7 +350,7 @@ bool section_solver::collect_parts(workspace& ws, std::span<interval> slots, con
         for (slot_id s : ws.residuals[r].support) ws.slot_read[s] = 0;
     group(ws, ids, groups);
     for (const std::vector<std::uint32_t>& members : groups) {
-        const std::vector<std::uint64_t>& solutions = solutions_of(ws, slots, members);
+        const std::span<const std::uint64_t> solutions = solutions_of(ws, slots, members);
         if (solutions.empty()) return false;
         parts.push_back(solutions);
     }
@@ -372,9 +365,9 @@ bool section_solver::collect_parts(workspace& ws, std::span<interval> slots, con
 // residuals to each value. Specialized residuals that coincide (as after different bits of
 // an adder that give the same partial sum) hit the memo, which keeps bit-level arithmetic
 // from blowing up into a search over all its bit patterns.
-const std::vector<std::uint64_t>& section_solver::solutions_of(workspace& ws, std::span<interval> slots,
-                                                               const std::vector<std::uint32_t>& ids) const {
-    if (auto it = ws.component_solutions.find(ids); it != ws.component_solutions.end()) return it->second;
+std::span<const std::uint64_t> section_solver::solutions_of(workspace& ws, std::span<interval> slots,
+                                                            const std::vector<std::uint32_t>& ids) const {
+    if (const auto* known = ws.component_solutions.find(ids)) return *known;
     std::vector<slot_id> vars;
     for (std::uint32_t r : ids) vars.insert(vars.end(), ws.residuals[r].support.begin(), ws.residuals[r].support.end());
     std::sort(vars.begin(), vars.end());
@@ -388,8 +381,7 @@ const std::vector<std::uint64_t>& section_solver::solutions_of(workspace& ws, st
     if (bits <= small_search_bits) {
         std::vector<std::uint64_t> result;
         search(ws, slots, vars, ids, result);
-        ws.cached_words += result.size();
-        return ws.component_solutions.emplace(ids, std::move(result)).first->second;
+        return ws.component_solutions.insert(ids, result);
     }
     // Branch on the slot the largest residual loads first: programs compute in dependency
     // order, so this follows the formula's own order (for an adder, the innermost sum first,
@@ -445,8 +437,7 @@ const std::vector<std::uint64_t>& section_solver::solutions_of(workspace& ws, st
         self(self, mid + 1, hi);
     };
     narrow(narrow, domain.low, domain.high);
-    ws.cached_words += result.size();
-    return ws.component_solutions.emplace(ids, std::move(result)).first->second;
+    return ws.component_solutions.insert(ids, result);
 }
 
 void section_solver::solve(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const {
@@ -461,9 +452,9 @@ void section_solver::solve(workspace& ws, std::span<interval> slots, std::vector
     ws.active.erase(std::unique(ws.active.begin(), ws.active.end()), ws.active.end());
     // The residuals determine the answer; many calls meet the same ones.
     if (ws.answers_on) {
-        if (auto it = ws.answers.find(ws.active); it != ws.answers.end()) {
+        if (const auto* known = ws.answers.find(ws.active)) {
             ++ws.answer_hits;
-            out.insert(out.end(), it->second.begin(), it->second.end());
+            out.insert(out.end(), known->begin(), known->end());
             return;
         }
     }
@@ -474,8 +465,7 @@ void section_solver::solve(workspace& ws, std::span<interval> slots, std::vector
         append_product(ws.parts, nothing, out);
     }
     if (!ws.answers_on) return;
-    ws.answers.emplace(ws.active, std::vector<std::uint64_t>(out.begin() + static_cast<std::ptrdiff_t>(first), out.end()));
-    ws.cached_words += out.size() - first;
+    ws.answers.insert(ws.active, std::span(out).subspan(first));
     if (++ws.answer_misses == answer_trial && ws.answer_hits < ws.answer_misses) {
         ws.answers_on = false;
         ws.answers.clear();

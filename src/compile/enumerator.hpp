@@ -11,6 +11,7 @@
 // solutions_of), and the solutions are the product of the groups' solutions.
 
 #include "compile/program.hpp"
+#include "compile/words_by_ids.hpp"
 
 #include <gr1x/game.hpp>
 
@@ -79,21 +80,17 @@ public:
         struct code_hash {
             std::size_t operator()(const std::vector<instruction>& code) const;
         };
-        struct ids_hash {
-            std::size_t operator()(const std::vector<std::uint32_t>& ids) const;
-        };
 
         evaluator eval;
         std::vector<program> residuals{program{{{.value = 1}}, {}}, program{{{.value = 0}}, {}}};  // ids 0, 1
         std::unordered_map<std::vector<instruction>, std::uint32_t, code_hash> residual_ids;
         std::vector<residual_cache> by_known_values;  // per conjunct
-        std::unordered_map<std::vector<std::uint32_t>, std::vector<std::uint64_t>, ids_hash> component_solutions;
+        words_by_ids component_solutions;
         // Whole answers by the set of residuals they came from; switched off when it rarely hits.
-        std::unordered_map<std::vector<std::uint32_t>, std::vector<std::uint64_t>, ids_hash> answers;
+        words_by_ids answers;
         std::size_t answer_hits = 0, answer_misses = 0;
         bool answers_on = true;
         std::vector<std::vector<std::uint64_t>> domain_values;  // per free slot, built on first use
-        std::size_t cached_words = 0;
 
         // What prepare() found: the residuals of the early conjuncts.
         bool early_false = false;
@@ -125,7 +122,7 @@ private:
 
     std::uint32_t residual_of(workspace& ws, std::uint32_t c, std::span<const interval> slots) const;
     static std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t x);
-    const std::vector<std::uint64_t>& solutions_of(workspace& ws, std::span<interval> slots,
+    std::span<const std::uint64_t> solutions_of(workspace& ws, std::span<interval> slots,
                                                    const std::vector<std::uint32_t>& ids) const;
     void search(workspace& ws, std::span<interval> slots, const std::vector<slot_id>& vars,
                 const std::vector<std::uint32_t>& ids, std::vector<std::uint64_t>& solutions) const;

@@ -86,19 +86,28 @@ void game::build_graph(game_parts& p) {
     }
     for (std::uint32_t c = 0; c < num_choices_; ++c) f.m_column[c] = num_states_ + c;
 
+    // The builder's offset tables are not needed any more: free them before the backward arrays.
+    std::vector<std::uint32_t>().swap(p.choice_begin);
+    std::vector<std::uint32_t>().swap(p.reply_begin);
+
+    // Counting sort by target, in forward order; m_rowstart[t] serves as t's write cursor and is
+    // shifted back afterwards, so no cursor array is needed.
     auto& b = graph_.m_backward;
     b.m_rowstart.assign(std::size_t{nodes} + 1, 0);
-    for (node_id t : f.m_column) ++b.m_rowstart[t + 1];
-    for (std::uint32_t n = 0; n < nodes; ++n) b.m_rowstart[n + 1] += b.m_rowstart[n];
+    for (node_id t : f.m_column) ++b.m_rowstart[t];
+    std::uint32_t sum = 0;
+    for (std::uint32_t n = 0; n <= nodes; ++n) sum = std::exchange(b.m_rowstart[n], sum) + sum;
     b.m_column.resize(f.m_column.size());
     b.m_edge_properties.resize(f.m_column.size());
-    std::vector<std::uint32_t> next(b.m_rowstart.begin(), b.m_rowstart.end() - 1);
     for (node_id source = 0; source < nodes; ++source)
         for (std::uint32_t e = f.m_rowstart[source]; e < f.m_rowstart[source + 1]; ++e) {
-            const std::uint32_t at = next[f.m_column[e]]++;
+            const std::uint32_t at = b.m_rowstart[f.m_column[e]]++;
             b.m_column[at] = source;
             b.m_edge_properties[at] = e;
         }
+    // Each cursor now points at the next row's start: shift them back by one row.
+    for (std::uint32_t n = nodes; n > 0; --n) b.m_rowstart[n] = b.m_rowstart[n - 1];
+    b.m_rowstart[0] = 0;
 }
 
 std::span<const node_id> game::predecessors(node_id t) const {
