@@ -17,6 +17,7 @@ add_executable(gr1x_tests
   unit/parse_slugsin_test.cpp
   unit/parse_structuredslugs_test.cpp
   unit/program_test.cpp
+  unit/words_by_ids_test.cpp
   unit/game_test.cpp
   unit/compile_test.cpp
   unit/solve_test.cpp
