@@ -146,12 +146,15 @@ std::uint32_t section_solver::workspace::intern(program&& p) {
 }
 
 void section_solver::workspace::trim() {
-    if (residuals.size() < max_residuals && component_solutions.words() + answers.words() < max_cached_words) return;
+    if (residuals.size() < max_residuals && by_late_values.size() < max_residuals &&
+        component_solutions.words() + answers.words() < max_cached_words)
+        return;
     // Residual ids change, so everything that refers to them goes too (prepare() runs again
     // before the next solve, see section_solver::prepare).
     residuals.resize(2);
     residual_ids.clear();
     for (residual_cache& c : by_known_values) c.clear();
+    by_late_values.clear();
     component_solutions.clear();
     answers.clear();
 }
@@ -169,14 +172,17 @@ section_solver::section_solver(std::vector<program> conjuncts, std::vector<slot_
     free_index_of_slot_.assign(2 * std::size_t{num_vars_}, -1);
     for (std::size_t k = 0; k < free_slots_.size(); ++k) free_index_of_slot_[free_slots_[k]] = static_cast<std::int32_t>(k);
     for (program& p : conjuncts) {
-        std::vector<slot_id> known;
-        for (slot_id s : p.support)
-            if (free_index_of_slot_[s] < 0) known.push_back(s);
-        const bool late = std::any_of(known.begin(), known.end(), [&](slot_id s) {
-            return std::find(late_slots.begin(), late_slots.end(), s) != late_slots.end();
-        });
+        std::vector<slot_id> early_known;
+        bool late = false;
+        for (slot_id s : p.support) {
+            if (free_index_of_slot_[s] >= 0) continue;
+            if (std::find(late_slots.begin(), late_slots.end(), s) != late_slots.end())
+                late = true;
+            else
+                early_known.push_back(s);
+        }
         (late ? late_ : early_).push_back(static_cast<std::uint32_t>(conjuncts_.size()));
-        conjuncts_.push_back({std::move(p), key_layout(known, layout_), late});
+        conjuncts_.push_back({std::move(p), key_layout(early_known, layout_)});
     }
 }
 
@@ -206,11 +212,36 @@ void section_solver::prepare(workspace& ws, std::span<const interval> slots) con
     ws.trim();
     ws.early_false = false;
     ws.early_active.clear();
+    ws.late_partial.clear();
     for (std::uint32_t c : early_) {
         const std::uint32_t r = residual_of(ws, c, slots);
         if (r == residual_false) ws.early_false = true;
         if (r != residual_true) ws.early_active.push_back(r);
     }
+    for (std::uint32_t c : late_) {
+        const std::uint32_t r = residual_of(ws, c, slots);  // false whatever the late values are
+        if (r == residual_false) ws.early_false = true;
+        if (r != residual_true) ws.late_partial.push_back(r);
+    }
+}
+
+// The residual of residual `partial` once the late slots are known, keyed by both when the late
+// values it reads fit 32 bits.
+std::uint32_t section_solver::late_residual_of(workspace& ws, std::uint32_t partial, std::span<const interval> slots) const {
+    std::uint64_t key = 0;
+    std::uint32_t bits = 0;
+    for (slot_id s : ws.residuals[partial].support) {
+        if (free_index_of_slot_[s] >= 0) continue;
+        const state_layout::field& f = layout_.fields[s % num_vars_];
+        if (bits + f.width > 32) return ws.intern(specialize(ws.residuals[partial], slots));
+        key |= static_cast<std::uint64_t>(slots[s].low - f.low) << bits;
+        bits += f.width;
+    }
+    key |= std::uint64_t{partial} << 32;
+    if (auto it = ws.by_late_values.find(key); it != ws.by_late_values.end()) return it->second;
+    const std::uint32_t id = ws.intern(specialize(ws.residuals[partial], slots));
+    ws.by_late_values.emplace(key, id);
+    return id;
 }
 
 std::span<const std::uint64_t> section_solver::all_values(workspace& ws, std::uint32_t free_index) const {
@@ -443,8 +474,8 @@ std::span<const std::uint64_t> section_solver::solutions_of(workspace& ws, std::
 void section_solver::solve(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const {
     if (ws.early_false) return;
     ws.active.assign(ws.early_active.begin(), ws.early_active.end());
-    for (std::uint32_t c : late_) {
-        const std::uint32_t r = residual_of(ws, c, slots);
+    for (std::uint32_t partial : ws.late_partial) {
+        const std::uint32_t r = late_residual_of(ws, partial, slots);
         if (r == residual_false) return;
         if (r != residual_true) ws.active.push_back(r);
     }

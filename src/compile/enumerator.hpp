@@ -4,9 +4,11 @@
 // system replies y' of a state and move, or the initial inputs and outputs.
 //
 // Every conjunct is specialized to the known slots, the residual being looked up in a cache
-// keyed by the known values it reads. Conjuncts that read no "late" slot (for the replies:
-// no next input) are specialized once per state by prepare(), the others once per call of
-// solve(). The answer for a set of residuals is cached. Otherwise the residuals fall apart
+// keyed by the known values it reads. prepare() does that once per state for the values other
+// than the "late" slots (for the replies: the next inputs); solve() then specializes the
+// residuals of the conjuncts that read late slots to the late values, keyed by the residual
+// and those values, so that states whose residuals coincide share the work. The answer for a
+// set of residuals is cached. Otherwise the residuals fall apart
 // into groups that share no free slot; each group is solved separately and memoized (see
 // solutions_of), and the solutions are the product of the groups' solutions.
 
@@ -92,9 +94,13 @@ public:
         bool answers_on = true;
         std::vector<std::vector<std::uint64_t>> domain_values;  // per free slot, built on first use
 
-        // What prepare() found: the residuals of the early conjuncts.
+        // What prepare() found: the residuals of the conjuncts that read no late slot, and (per
+        // late conjunct) the residual left for solve() to specialize to the late values.
         bool early_false = false;
         std::vector<std::uint32_t> early_active;
+        std::vector<std::uint32_t> late_partial;
+        // Residual ids by (partial residual id, packed late values).
+        std::unordered_map<std::uint64_t, std::uint32_t> by_late_values;
 
         // Scratch reused across calls.
         std::vector<std::uint32_t> active;
@@ -105,7 +111,8 @@ public:
     };
     std::unique_ptr<workspace> make_workspace() const;
 
-    /// Specializes the conjuncts that read no late slot. Call it whenever any other known slot changes.
+    /// Specializes the conjuncts to the known slots other than the late ones, which must hold
+    /// their whole domain. Call it whenever any known slot other than a late one changes.
     void prepare(workspace& ws, std::span<const interval> slots) const;
 
     /// Appends each solution to `out` as a packed partial state (layout.words words holding
@@ -116,11 +123,11 @@ public:
 private:
     struct conjunct_info {
         program code;
-        key_layout key;
-        bool late;  // reads a late slot
+        key_layout key;  // over the known slots it reads, late ones excepted
     };
 
     std::uint32_t residual_of(workspace& ws, std::uint32_t c, std::span<const interval> slots) const;
+    std::uint32_t late_residual_of(workspace& ws, std::uint32_t partial, std::span<const interval> slots) const;
     static std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t x);
     std::span<const std::uint64_t> solutions_of(workspace& ws, std::span<interval> slots,
                                                    const std::vector<std::uint32_t>& ids) const;
