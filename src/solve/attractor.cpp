@@ -16,7 +16,10 @@ namespace {
 // How a sweep touches shared counters and sets: plainly on one thread, atomically when a
 // level is split over threads.
 struct sequential {
-    static bool decrement_to_zero(std::uint32_t& c) { return --c == 0; }
+    template <class Counter>
+    static bool decrement_to_zero(Counter& c) {
+        return --c == 0;
+    }
     static bool contains(const bit_set& s, std::size_t i) { return s.contains(i); }
     static bool claim(bit_set& s, std::size_t i) {
         if (s.contains(i)) return false;
@@ -26,8 +29,9 @@ struct sequential {
 };
 
 struct concurrent {
-    static bool decrement_to_zero(std::uint32_t& c) {
-        return std::atomic_ref<std::uint32_t>(c).fetch_sub(1, std::memory_order_relaxed) == 1;
+    template <class Counter>
+    static bool decrement_to_zero(Counter& c) {
+        return std::atomic_ref<Counter>(c).fetch_sub(1, std::memory_order_relaxed) == 1;
     }
     static bool contains(const bit_set& s, std::size_t i) {
         auto& word = const_cast<std::uint64_t&>(s.words()[i >> 6]);
@@ -38,6 +42,14 @@ struct concurrent {
         return (std::atomic_ref<std::uint64_t>(s.words()[i >> 6]).fetch_or(bit, std::memory_order_relaxed) & bit) == 0;
     }
 };
+
+// Calls f(counter) with the scratch's counters at their width.
+template <class F>
+decltype(auto) with_counters(sweep_scratch& scratch, F&& f) {
+    if (!scratch.counter8.empty()) return f(scratch.counter8.data());
+    if (!scratch.counter16.empty()) return f(scratch.counter16.data());
+    return f(scratch.counter32.data());
+}
 
 // Below this many states a level is swept on one thread.
 constexpr std::size_t parallel_level = 4096;
@@ -106,7 +118,12 @@ scratch_pool::lease scratch_pool::acquire() {
     }
     if (!s) {
         s = std::make_unique<sweep_scratch>();
-        s->counter.resize(counters_);
+        if (bytes_ == 1)
+            s->counter8.resize(counters_);
+        else if (bytes_ == 2)
+            s->counter16.resize(counters_);
+        else
+            s->counter32.resize(counters_);
     }
     return lease(*this, std::move(s));
 }
@@ -116,14 +133,24 @@ void scratch_pool::give_back(std::unique_ptr<sweep_scratch> s) {
     free_.push_back(std::move(s));
 }
 
-bit_set deadlock_losing(const game& g, std::vector<std::uint32_t>& level, sweep_scratch& scratch, sweep_stats& stats) {
+std::uint32_t counter_bytes(const game& g) {
+    std::size_t most = 0;
+    for (node_id n = 0; n < g.num_nodes(); ++n) most = std::max(most, g.is_choice(n) ? g.replies(n).size() : g.choices(n).size());
+    return most <= 0xff ? 1 : most <= 0xffff ? 2 : 4;
+}
+
+namespace {
+
+template <class Counter>
+bit_set deadlock_losing_with(const game& g, std::vector<std::uint32_t>& level, sweep_scratch& scratch, sweep_stats& stats,
+                             Counter* counter) {
     const node_id first_choice = g.num_states();
     bit_set lose(g.num_states());
     scratch.frontier.clear();
     for (node_id s = 0; s < g.num_states(); ++s)
         for (node_id c : g.choices(s)) {
             const auto replies = static_cast<std::uint32_t>(g.replies(c).size());
-            scratch.counter[c - first_choice] = replies;
+            counter[c - first_choice] = static_cast<Counter>(replies);
             if (replies == 0 && sequential::claim(lose, s)) {
                 scratch.frontier.push_back(s);
                 if (!level.empty()) level[s] = 0;
@@ -132,7 +159,7 @@ bit_set deadlock_losing(const game& g, std::vector<std::uint32_t>& level, sweep_
     sweep_levels(g, scratch, stats, [&](auto policy, node_id t, std::uint32_t round, std::vector<node_id>& out) {
         using P = decltype(policy);
         for (node_id c : g.predecessors(t))
-            if (P::decrement_to_zero(scratch.counter[c - first_choice])) {
+            if (P::decrement_to_zero(counter[c - first_choice])) {
                 const node_id s = g.owner(c);
                 if (!P::claim(lose, s)) continue;
                 if (!level.empty()) level[s] = round + 1;
@@ -142,9 +169,10 @@ bit_set deadlock_losing(const game& g, std::vector<std::uint32_t>& level, sweep_
     return lose;
 }
 
-bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& z, const bit_set& good_choice,
-                        const bit_set& assumption, std::vector<std::uint32_t>& level, sweep_scratch& scratch,
-                        sweep_stats& stats) {
+template <class Counter>
+bit_set assumption_trap_with(const game& g, const bit_set& open, const bit_set& z, const bit_set& good_choice,
+                             const bit_set& assumption, std::vector<std::uint32_t>& level, sweep_scratch& scratch,
+                             sweep_stats& stats, Counter* counter) {
     const node_id first_choice = g.num_states();
     bit_set trap(g.num_states());
     // A choice with a good reply never lets the environment win; the others count the replies
@@ -159,7 +187,7 @@ bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& z, co
             std::uint32_t staying = 0;
             for (std::uint32_t k = 0; k < targets.size(); ++k)
                 staying += !assumption.contains(first + k) && z.contains(targets[k]);
-            scratch.counter[c - first_choice] = staying;
+            counter[c - first_choice] = static_cast<Counter>(staying);
             if (staying == 0) {
                 trap.insert(s);  // each task owns whole words of `trap`
                 seeds.push_back(s);
@@ -178,7 +206,7 @@ bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& z, co
             if (good_choice.contains(c - first_choice) || assumption.contains(g.as_reply(edges[k]))) continue;
             // Only the counters of choices of open states mean anything; the others may be
             // decremented freely since the owner is checked before anything is claimed.
-            if (!P::decrement_to_zero(scratch.counter[c - first_choice])) continue;
+            if (!P::decrement_to_zero(counter[c - first_choice])) continue;
             const node_id s = g.owner(c);
             if (!open.contains(s) || !P::claim(trap, s)) continue;
             if (!level.empty()) level[s] = round + 1;
@@ -188,8 +216,9 @@ bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& z, co
     return trap;
 }
 
-bit_set goal_attractor(const game& g, const bit_set& z, const bit_set& goal, std::vector<std::uint32_t>& rank,
-                       sweep_scratch& scratch, sweep_stats& stats) {
+template <class Counter>
+bit_set goal_attractor_with(const game& g, const bit_set& z, const bit_set& goal, std::vector<std::uint32_t>& rank,
+                            sweep_scratch& scratch, sweep_stats& stats, Counter* counter) {
     const node_id first_choice = g.num_states();
     bit_set reached(g.num_states());
     bit_set good_choice(g.num_choices());
@@ -209,7 +238,7 @@ bit_set goal_attractor(const game& g, const bit_set& z, const bit_set& goal, std
             else
                 ++pending;
         }
-        scratch.counter[s] = pending;
+        counter[s] = static_cast<Counter>(pending);
         if (pending == 0) {
             reached.insert(s);
             if (!rank.empty()) rank[s] = 0;
@@ -222,13 +251,32 @@ bit_set goal_attractor(const game& g, const bit_set& z, const bit_set& goal, std
         for (node_id c : g.predecessors(t)) {
             const node_id s = g.owner(c);
             if (!z.contains(s) || P::contains(reached, s) || !P::claim(good_choice, c - first_choice)) continue;
-            if (P::decrement_to_zero(scratch.counter[s]) && P::claim(reached, s)) {
+            if (P::decrement_to_zero(counter[s]) && P::claim(reached, s)) {
                 if (!rank.empty()) rank[s] = level + 1;
                 out.push_back(s);
             }
         }
     });
     return reached;
+}
+
+}  // namespace
+
+bit_set deadlock_losing(const game& g, std::vector<std::uint32_t>& level, sweep_scratch& scratch, sweep_stats& stats) {
+    return with_counters(scratch, [&](auto* counter) { return deadlock_losing_with(g, level, scratch, stats, counter); });
+}
+
+bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& z, const bit_set& good_choice,
+                        const bit_set& assumption, std::vector<std::uint32_t>& level, sweep_scratch& scratch,
+                        sweep_stats& stats) {
+    return with_counters(scratch, [&](auto* counter) {
+        return assumption_trap_with(g, open, z, good_choice, assumption, level, scratch, stats, counter);
+    });
+}
+
+bit_set goal_attractor(const game& g, const bit_set& z, const bit_set& goal, std::vector<std::uint32_t>& rank,
+                       sweep_scratch& scratch, sweep_stats& stats) {
+    return with_counters(scratch, [&](auto* counter) { return goal_attractor_with(g, z, goal, rank, scratch, stats, counter); });
 }
 
 }  // namespace gr1x::detail

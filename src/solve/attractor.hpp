@@ -15,18 +15,26 @@
 
 namespace gr1x::detail {
 
-/// Memory one sweep needs: a counter per choice node (or state) and two frontiers.
+/// Memory one sweep needs: a counter per choice node (or state) and two frontiers. Counters are
+/// as narrow as the game allows (see counter_bytes); only the vector of that width is sized.
+/// Several sweeps run at once, each with its own counters: narrow ones keep them small next to the game.
 struct sweep_scratch {
-    std::vector<std::uint32_t> counter;
+    std::vector<std::uint8_t> counter8;
+    std::vector<std::uint16_t> counter16;
+    std::vector<std::uint32_t> counter32;
     std::vector<node_id> frontier;
     std::vector<node_id> next;
 };
+
+/// Bytes (1, 2 or 4) a counter needs on `g`: it must hold the replies of any choice and the
+/// choices of any state.
+std::uint32_t counter_bytes(const game& g);
 
 /// Hands out scratch memory to concurrent sweeps (a thread-local buffer is not safe: a thread
 /// that waits inside a nested parallel loop may start another sweep).
 class scratch_pool {
 public:
-    explicit scratch_pool(std::size_t counters) : counters_(counters) {}
+    scratch_pool(std::size_t counters, std::uint32_t bytes) : counters_(counters), bytes_(bytes) {}
 
     class lease {
     public:
@@ -48,6 +56,7 @@ private:
     void give_back(std::unique_ptr<sweep_scratch> s);
 
     std::size_t counters_;
+    std::uint32_t bytes_;
     std::mutex mutex_;
     std::vector<std::unique_ptr<sweep_scratch>> free_;
 };

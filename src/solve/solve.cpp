@@ -16,7 +16,7 @@ using detail::sweep_stats;
 class gr1_solver {
 public:
     gr1_solver(const game& g, const solve_options& o)
-        : g_(g), options_(o), pool_(std::max(g.num_states(), g.num_choices())) {
+        : g_(g), options_(o), pool_(std::max(g.num_states(), g.num_choices()), detail::counter_bytes(g)) {
         // An assumption that every step satisfies adds nothing to the disjunction over
         // assumptions (its greatest fixpoint is contained in every other one).
         const auto& env_goals = g.goals(player::env);

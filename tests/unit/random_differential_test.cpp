@@ -1,6 +1,7 @@
 // Differential test: the fast pipeline (parse -> compile -> solve) against the naive
 // reference solver of tests/support on thousands of seeded random specs.
 
+#include "solve/attractor.hpp"
 #include "support/random_spec.hpp"
 #include "support/reference_solver.hpp"
 
@@ -510,6 +511,49 @@ TEST_CASE("random specs: the solver agrees with the reference solver", "[random]
     CHECK(stats.sys_deadlock * 10 >= stats.specs);
     CHECK(stats.env_init_unsat * 20 >= stats.specs);
     CHECK(stats.sys_init_unsat * 20 >= stats.specs);
+}
+
+}  // namespace gr1x::test
+
+namespace gr1x::test {
+
+// The random specs have at most 256 valuations, so every choice has fewer than 256 replies and
+// the solver's counters are one byte wide. These specs give choices up to 300 replies (two-byte
+// counters) and reach the deadlock attractor, the assumption traps and, without assumptions,
+// the goal attractor.
+TEST_CASE("wide branching: the solver agrees with the reference solver", "[random][wide]") {
+    std::mt19937_64 rng(2027);
+    auto value = [&](int high) { return std::to_string(rng() % static_cast<std::uint64_t>(high + 1)); };
+    for (int k = 0; k < 24; ++k) {
+        const bool assumption = k % 2 == 0;
+        std::string text = "[INPUT]\ne:0...2\n\n[OUTPUT]\ny:0...299\n\n[ENV_INIT]\ne = 0\n\n[SYS_INIT]\ny = 0\n\n";
+        text += "[ENV_TRANS]\ne' <= e + 1\n\n[SYS_TRANS]\n";
+        text += "y' != " + value(299) + " | e' = 0\n";
+        text += "y = " + value(299) + " -> y' = " + value(299) + "\n";
+        text += "!(y = " + value(299) + " & e' = 2)\n";
+        text += "y' < " + value(299) + " | e' != 1 | y = " + value(299) + "\n";
+        if (assumption) text += "\n[ENV_LIVENESS]\ne = " + value(2) + "\n";
+        text += "\n[SYS_LIVENESS]\ny = " + value(299) + "\ny = " + value(299) + " | e = " + value(2) + "\n";
+        INFO(text);
+        parse_result p = parse_string(text, input_format::structuredslugs, "wide.structuredslugs");
+        REQUIRE(p.spec);
+        const reference_solver ref(*p.spec);
+        const game g = compile(*p.spec, {.drop_unread_variables = false});
+        CHECK(detail::counter_bytes(g) == 2);
+        for (unsigned threads : {1U, 0U})
+            for (init_mode mode : {init_mode::ae, init_mode::all}) {
+                const solve_result r = solve(g, {.init = mode, .threads = threads, .stop_early = false});
+                CHECK(r.realizable == (mode == init_mode::ae ? ref.realizable_ae() : ref.realizable_all()));
+                for (node_id s = 0; s < g.num_states(); ++s) {
+                    std::vector<std::int64_t> values;
+                    for (std::uint32_t var = 0; var < g.layout().variables.size(); ++var) values.push_back(g.value(s, var));
+                    if (r.winning.contains(s) != ref.winning(values)) {
+                        FAIL_CHECK("state e=" << values[0] << " y=" << values[1] << " disagrees");
+                        break;
+                    }
+                }
+            }
+    }
 }
 
 }  // namespace gr1x::test

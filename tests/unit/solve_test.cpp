@@ -1,3 +1,4 @@
+#include "solve/attractor.hpp"
 #include "support/game_helpers.hpp"
 
 #include <gr1x/solve.hpp>
@@ -154,4 +155,44 @@ TEST_CASE("specs: the initial-state semantics differ where slugs says they do", 
     const game g = gr1x::test::compile_text("[INPUT]\na\n[OUTPUT]\nb\n[SYS_TRANS]\nb\n");
     CHECK(solve_all(g, init_mode::ae).realizable);
     CHECK_FALSE(solve_all(g, init_mode::all).realizable);
+}
+
+// A choice with more than 65 535 replies needs four-byte counters (the reference solver cannot
+// enumerate this many valuations, so the expected regions are worked out by hand). From y = 0
+// the system may jump anywhere, from elsewhere it must return to 0; e' forbids the top value,
+// and y = 3 with e' is a system deadlock.
+TEST_CASE("four-byte counters: a choice with 70 001 replies", "[solve][wide]") {
+    auto spec_text = [](bool assumption, bool forbid_top) {
+        std::string t = "[INPUT]\ne\n\n[OUTPUT]\ny:0...70000\n\n[SYS_INIT]\ny = 0\n\n[SYS_TRANS]\ny = 0 | y' = 0\n!(y = 3 & e')\n";
+        if (forbid_top) t += "e' -> y' != 70000\n";
+        if (assumption) t += "\n[ENV_LIVENESS]\n!e\n";
+        return t + "\n[SYS_LIVENESS]\ny = 70000\n";
+    };
+    // Exactly the states with y = 3 lose: from them e' deadlocks the system.
+    auto only_y3_loses = [](const game& g, const solve_result& r) {
+        std::size_t losing = 0;
+        for (node_id s = 0; s < g.num_states(); ++s) {
+            const bool y3 = g.value(s, 1) == 3;
+            losing += y3;
+            if (r.winning.contains(s) == y3) return false;
+        }
+        return losing >= 1;
+    };
+    for (unsigned threads : {1U, 0U}) {
+        const game waits = test::compile_text(spec_text(true, true));
+        REQUIRE(detail::counter_bytes(waits) == 4);
+        CHECK(waits.num_states() == 2 * 70001 - 1);  // (70000, e) is unreachable: e' forbids the top
+        const solve_result r = solve(waits, {.threads = threads, .stop_early = false});
+        CHECK(r.realizable);
+        CHECK(only_y3_loses(waits, r));
+
+        const game blocked = test::compile_text(spec_text(false, true));  // e' forever keeps y from the top
+        CHECK_FALSE(solve(blocked, {.threads = threads, .stop_early = false}).realizable);
+
+        const game free = test::compile_text(spec_text(false, false));  // no assumption: the goal attractor
+        REQUIRE(detail::counter_bytes(free) == 4);
+        const solve_result f = solve(free, {.threads = threads, .stop_early = false});
+        CHECK(f.realizable);
+        CHECK(only_y3_loses(free, f));
+    }
 }
