@@ -213,16 +213,16 @@ void section_solver::prepare(workspace& ws, std::span<const interval> slots) con
     ws.early_false = false;
     ws.early_active.clear();
     ws.late_partial.clear();
-    for (std::uint32_t c : early_) {
-        const std::uint32_t r = residual_of(ws, c, slots);
-        if (r == residual_false) ws.early_false = true;
-        if (r != residual_true) ws.early_active.push_back(r);
-    }
-    for (std::uint32_t c : late_) {
-        const std::uint32_t r = residual_of(ws, c, slots);  // false whatever the late values are
-        if (r == residual_false) ws.early_false = true;
-        if (r != residual_true) ws.late_partial.push_back(r);
-    }
+    // A late conjunct whose residual is already false is false whatever the late values are.
+    auto specialize_all = [&](const std::vector<std::uint32_t>& conjuncts, std::vector<std::uint32_t>& open) {
+        for (std::uint32_t c : conjuncts) {
+            const std::uint32_t r = residual_of(ws, c, slots);
+            if (r == residual_false) ws.early_false = true;
+            if (r != residual_true) open.push_back(r);
+        }
+    };
+    specialize_all(early_, ws.early_active);
+    specialize_all(late_, ws.late_partial);
 }
 
 // The residual of residual `partial` once the late slots are known, keyed by both when the late

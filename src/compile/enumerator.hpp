@@ -8,9 +8,9 @@
 // than the "late" slots (for the replies: the next inputs); solve() then specializes the
 // residuals of the conjuncts that read late slots to the late values, keyed by the residual
 // and those values, so that states whose residuals coincide share the work. The answer for a
-// set of residuals is cached. Otherwise the residuals fall apart
-// into groups that share no free slot; each group is solved separately and memoized (see
-// solutions_of), and the solutions are the product of the groups' solutions.
+// set of residuals is cached. Otherwise the residuals fall apart into groups that share no
+// free slot; each group is solved separately and memoized (see solutions_of), and the
+// solutions are the product of the groups' solutions.
 
 #include "compile/program.hpp"
 #include "compile/words_by_ids.hpp"

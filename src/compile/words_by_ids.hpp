@@ -32,10 +32,7 @@ public:
     std::span<const std::uint64_t> insert(std::span<const std::uint32_t> key, std::span<const std::uint64_t> value) {
         if (2 * (count_ + 1) > slots_.size()) grow();
         const std::uint64_t h = hash(key);
-        const std::size_t mask = slots_.size() - 1;
-        std::size_t i = h & mask;
-        while (slots_[i].key_length != empty) i = (i + 1) & mask;
-        entry& e = slots_[i];
+        entry& e = slots_[free_slot(h)];
         e.hash = h;
         e.key_at = keys_.size();
         e.key_length = static_cast<std::uint32_t>(key.size());
@@ -94,16 +91,19 @@ private:
         return {at, value.size()};
     }
 
+    // The first empty slot on the probe sequence of hash h.
+    std::size_t free_slot(std::uint64_t h) const {
+        const std::size_t mask = slots_.size() - 1;
+        std::size_t i = h & mask;
+        while (slots_[i].key_length != empty) i = (i + 1) & mask;
+        return i;
+    }
+
     void grow() {
         std::vector<entry> old(std::max<std::size_t>(64, 2 * slots_.size()));
         old.swap(slots_);
-        const std::size_t mask = slots_.size() - 1;
-        for (const entry& e : old) {
-            if (e.key_length == empty) continue;
-            std::size_t i = e.hash & mask;
-            while (slots_[i].key_length != empty) i = (i + 1) & mask;
-            slots_[i] = e;
-        }
+        for (const entry& e : old)
+            if (e.key_length != empty) slots_[free_slot(e.hash)] = e;
     }
 
     std::vector<entry> slots_;
