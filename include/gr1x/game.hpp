@@ -121,6 +121,10 @@ public:
     std::span<const node_id> predecessors(node_id t) const;
     std::span<const std::uint32_t> predecessor_edges(node_id t) const;
     reply_id as_reply(std::uint32_t graph_edge) const { return graph_edge - num_choices_; }
+    /// The reply edge ids in backward order: predecessor_edges(t) for t = 0, 1, … concatenated.
+    std::span<const std::uint32_t> replies_by_target() const;
+    /// Where predecessor_edges(t) starts in replies_by_target().
+    std::uint32_t predecessor_offset(node_id t) const { return graph_.m_backward.m_rowstart[t]; }
 
     const std::vector<bit_set>& goals(player p) const { return p == player::env ? env_goals_ : sys_goals_; }
     const gr1x::initial_states& initial() const { return initial_; }

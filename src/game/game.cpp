@@ -121,6 +121,11 @@ std::span<const std::uint32_t> game::predecessor_edges(node_id t) const {
         .subspan(b.m_rowstart[t], b.m_rowstart[t + 1] - b.m_rowstart[t]);
 }
 
+std::span<const std::uint32_t> game::replies_by_target() const {
+    // States come first, and only reply edges end in states.
+    return std::span<const std::uint32_t>(graph_.m_backward.m_edge_properties).first(num_replies_);
+}
+
 std::size_t game::memory_bytes() const {
     auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
     std::size_t total = bytes(packed_states_) + bytes(graph_.m_forward.m_rowstart) + bytes(graph_.m_forward.m_column) +

@@ -17,6 +17,10 @@ namespace {
 // level is split over threads.
 struct sequential {
     template <class Counter>
+    static Counter load(const Counter& c) {
+        return c;
+    }
+    template <class Counter>
     static bool decrement_to_zero(Counter& c) {
         return --c == 0;
     }
@@ -29,6 +33,10 @@ struct sequential {
 };
 
 struct concurrent {
+    template <class Counter>
+    static Counter load(Counter& c) {
+        return std::atomic_ref<Counter>(c).load(std::memory_order_relaxed);
+    }
     template <class Counter>
     static bool decrement_to_zero(Counter& c) {
         return std::atomic_ref<Counter>(c).fetch_sub(1, std::memory_order_relaxed) == 1;
@@ -171,12 +179,17 @@ bit_set deadlock_losing_with(const game& g, std::vector<std::uint32_t>& level, s
 
 template <class Counter>
 bit_set assumption_trap_with(const game& g, const bit_set& open, const bit_set& z, const bit_set& good_choice,
-                             const bit_set& assumption, std::vector<std::uint32_t>& level, sweep_scratch& scratch,
-                             sweep_stats& stats, Counter* counter) {
+                             const bit_set& assumption, const bit_set& assumption_by_target,
+                             std::vector<std::uint32_t>& level, sweep_scratch& scratch, sweep_stats& stats,
+                             Counter* counter) {
     const node_id first_choice = g.num_states();
     bit_set trap(g.num_states());
-    // A choice with a good reply never lets the environment win; the others count the replies
-    // that keep the play in Z without satisfying the assumption.
+    // A choice of an open state without a good reply counts the replies that keep the play in Z
+    // without satisfying the assumption. Every other counter is 0, which the sweep neither
+    // decrements nor lets fire: the choice cannot let the environment win (a good reply, or an
+    // owner outside `open`), or it has fired already. One counter per edge is all the sweep
+    // reads at random.
+    std::fill(counter, counter + g.num_choices(), Counter{0});
     for_each_in_parallel(open, scratch, stats, [&](node_id s, std::vector<node_id>& seeds) {
         std::uint64_t visits = 0;
         for (node_id c : g.choices(s)) {
@@ -200,15 +213,14 @@ bit_set assumption_trap_with(const game& g, const bit_set& open, const bit_set& 
     sweep_levels(g, scratch, stats, [&](auto policy, node_id t, std::uint32_t round, std::vector<node_id>& out) {
         using P = decltype(policy);
         const auto choices = g.predecessors(t);
-        const auto edges = g.predecessor_edges(t);
+        const std::uint32_t offset = g.predecessor_offset(t);
         for (std::size_t k = 0; k < choices.size(); ++k) {
-            const node_id c = choices[k];
-            if (good_choice.contains(c - first_choice) || assumption.contains(g.as_reply(edges[k]))) continue;
-            // Only the counters of choices of open states mean anything; the others may be
-            // decremented freely since the owner is checked before anything is claimed.
-            if (!P::decrement_to_zero(counter[c - first_choice])) continue;
-            const node_id s = g.owner(c);
-            if (!open.contains(s) || !P::claim(trap, s)) continue;
+            // The assumption's bits are read front to back, the counters at random.
+            if (assumption_by_target.contains(offset + k)) continue;
+            Counter& pending = counter[choices[k] - first_choice];
+            if (P::load(pending) == 0 || !P::decrement_to_zero(pending)) continue;
+            const node_id s = g.owner(choices[k]);
+            if (!P::claim(trap, s)) continue;
             if (!level.empty()) level[s] = round + 1;
             out.push_back(s);
         }
@@ -262,15 +274,32 @@ bit_set goal_attractor_with(const game& g, const bit_set& z, const bit_set& goal
 
 }  // namespace
 
+bit_set by_target(const game& g, const bit_set& replies) {
+    const auto edges = g.replies_by_target();
+    bit_set out(edges.size());
+    // Whole words per task, so that no two tasks write the same word.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.words().size(), 1024), [&](const auto& r) {
+        for (std::size_t w = r.begin(); w != r.end(); ++w) {
+            std::uint64_t bits = 0;
+            const std::size_t end = std::min(edges.size(), (w + 1) * 64);
+            for (std::size_t k = w * 64; k < end; ++k)
+                bits |= std::uint64_t{replies.contains(g.as_reply(edges[k]))} << (k & 63);
+            out.words()[w] = bits;
+        }
+    });
+    return out;
+}
+
 bit_set deadlock_losing(const game& g, std::vector<std::uint32_t>& level, sweep_scratch& scratch, sweep_stats& stats) {
     return with_counters(scratch, [&](auto* counter) { return deadlock_losing_with(g, level, scratch, stats, counter); });
 }
 
 bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& z, const bit_set& good_choice,
-                        const bit_set& assumption, std::vector<std::uint32_t>& level, sweep_scratch& scratch,
-                        sweep_stats& stats) {
+                        const bit_set& assumption, const bit_set& assumption_by_target,
+                        std::vector<std::uint32_t>& level, sweep_scratch& scratch, sweep_stats& stats) {
     return with_counters(scratch, [&](auto* counter) {
-        return assumption_trap_with(g, open, z, good_choice, assumption, level, scratch, stats, counter);
+        return assumption_trap_with(g, open, z, good_choice, assumption, assumption_by_target, level, scratch, stats,
+                                    counter);
     });
 }
 

@@ -78,10 +78,14 @@ bit_set deadlock_losing(const game& g, std::vector<std::uint32_t>& level, sweep_
 /// `good_choice` marks the choice nodes with a reply that reaches the goal or Y. The greatest
 /// fixpoint X_i of the GR(1) formula is open \ C. level[s] = the round that reached s (0: the
 /// environment has a move all of whose replies satisfy the assumption or leave Z); an empty
-/// `level` records nothing.
+/// `level` records nothing. `assumption_by_target` is `assumption` over the reply edges in
+/// backward order (see by_target), which the sweep reads front to back.
 bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& z, const bit_set& good_choice,
-                        const bit_set& assumption, std::vector<std::uint32_t>& level, sweep_scratch& scratch,
-                        sweep_stats& stats);
+                        const bit_set& assumption, const bit_set& assumption_by_target,
+                        std::vector<std::uint32_t>& level, sweep_scratch& scratch, sweep_stats& stats);
+
+/// A set of reply edges renumbered in the order of game::replies_by_target.
+bit_set by_target(const game& g, const bit_set& replies);
 
 /// The system attractor inside Z to the reply edges in `goal` that end in Z:
 /// μY. cpre((goal ∧ Z') ∨ Y'). rank[s] = the level at which s joined (no_rank outside);

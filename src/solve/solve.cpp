@@ -22,6 +22,10 @@ public:
         const auto& env_goals = g.goals(player::env);
         for (std::uint32_t i = 0; i < env_goals.size(); ++i)
             if (env_goals[i].count() != env_goals[i].size()) assumptions_.push_back(i);
+        assumptions_by_target_.resize(assumptions_.size());
+        tbb::parallel_for(std::size_t{0}, assumptions_.size(), [&](std::size_t a) {
+            assumptions_by_target_[a] = detail::by_target(g, env_goals[assumptions_[a]]);
+        });
     }
 
     solve_result run() {
@@ -117,8 +121,8 @@ private:
                 const bit_set& assumption = g_.goals(player::env)[assumptions_[a]];
                 std::vector<std::uint32_t> none;
                 x[a] = open;
-                x[a] -= detail::assumption_trap(g_, open, z, good_choice, assumption, counter ? trap_levels_[a] : none,
-                                                *pool_.acquire(), stats_);
+                x[a] -= detail::assumption_trap(g_, open, z, good_choice, assumption, assumptions_by_target_[a],
+                                                counter ? trap_levels_[a] : none, *pool_.acquire(), stats_);
             });
             bit_set fresh(g_.num_states());
             for (std::size_t a = 0; a < x.size(); ++a) {
@@ -159,6 +163,7 @@ private:
     scratch_pool pool_;
     sweep_stats stats_;
     std::vector<std::uint32_t> assumptions_;  // the environment goals that matter
+    std::vector<bit_set> assumptions_by_target_;  // parallel to assumptions_, in backward order
     std::vector<std::vector<std::uint32_t>> trap_levels_;  // per assumption, when recording counter data
 };
 

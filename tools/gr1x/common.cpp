@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <malloc.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -174,6 +175,13 @@ std::uint64_t peak_rss_kib() {
 }
 
 int run_command(const std::function<int()>& body) {
+#ifdef __GLIBC__
+    // Blocks of 1 MiB and more get mappings of their own, so that freeing one gives it back.
+    // By default glibc raises this threshold up to 32 MiB as large blocks are freed, and then
+    // the builder's freed arrays stay in the heap beside the game: peak RSS on gridworld_40
+    // (15 M edges, 2 threads) was 16.5-17.3 bytes per edge, with this 15.6-15.8.
+    mallopt(M_MMAP_THRESHOLD, 1 << 20);
+#endif
     try {
         return body();
     } catch (const failure& f) {
