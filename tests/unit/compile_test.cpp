@@ -66,9 +66,13 @@ b' <-> a'
         const auto e = g.predecessor_edges(t);
         REQUIRE(p.size() == e.size());
         for (std::size_t k = 0; k < p.size(); ++k) CHECK(g.replies(p[k])[g.as_reply(e[k]) - g.reply_edge(p[k], 0)] == t);
+        // replies_by_target() is the predecessor edge lists end to end.
+        REQUIRE(g.predecessor_offset(t) == preds);
+        for (std::size_t k = 0; k < e.size(); ++k) CHECK(g.replies_by_target()[preds + k] == e[k]);
         preds += p.size();
     }
     CHECK(preds == g.num_replies());
+    CHECK(g.replies_by_target().size() == g.num_replies());
 }
 
 TEST_CASE("integers are enumerated over their domain and constrained exactly", "[compile]") {

@@ -196,3 +196,18 @@ TEST_CASE("four-byte counters: a choice with 70 001 replies", "[solve][wide]") {
         CHECK(only_y3_loses(free, f));
     }
 }
+
+TEST_CASE("by_target renumbers a set of reply edges in the order of the predecessor lists", "[solve]") {
+    // Replies in forward order: 0: 0->1, 1: 0->0, 2: 1->1, 3: 1->0 (env goal '1' on 1 and 2).
+    const game g = make_game({{{{1, "0"}, {0, "1"}}}, {{{1, "1"}, {0, "0"}}}}, {{0}});
+    const bit_set& goal = g.goals(player::env)[0];
+    const bit_set renumbered = detail::by_target(g, goal);
+    REQUIRE(renumbered.size() == g.num_replies());
+    for (node_id t = 0; t < g.num_states(); ++t) {
+        const auto edges = g.predecessor_edges(t);
+        for (std::size_t k = 0; k < edges.size(); ++k)
+            CHECK(renumbered.contains(g.predecessor_offset(t) + k) == goal.contains(g.as_reply(edges[k])));
+    }
+    // Into state 0 come replies 1 (in the goal) and 3; into state 1, replies 0 and 2 (in the goal).
+    CHECK(members(renumbered) == std::vector<bool>{true, false, false, true});
+}
