@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <type_traits>
 
 namespace gr1x::detail {
 namespace {
@@ -57,6 +58,14 @@ decltype(auto) with_counters(sweep_scratch& scratch, F&& f) {
     if (!scratch.counter8.empty()) return f(scratch.counter8.data());
     if (!scratch.counter16.empty()) return f(scratch.counter16.data());
     return f(scratch.counter32.data());
+}
+
+// The scratch's counters as Counter (the width with_counters found in another scratch of the pool).
+template <class Counter>
+const Counter* counters_of(const sweep_scratch& scratch) {
+    if constexpr (sizeof(Counter) == 1) return scratch.counter8.data();
+    else if constexpr (sizeof(Counter) == 2) return scratch.counter16.data();
+    else return scratch.counter32.data();
 }
 
 // Below this many states a level is swept on one thread.
@@ -124,16 +133,17 @@ scratch_pool::lease scratch_pool::acquire() {
             free_.pop_back();
         }
     }
-    if (!s) {
-        s = std::make_unique<sweep_scratch>();
-        if (bytes_ == 1)
-            s->counter8.resize(counters_);
-        else if (bytes_ == 2)
-            s->counter16.resize(counters_);
-        else
-            s->counter32.resize(counters_);
-    }
+    if (!s) s = std::make_unique<sweep_scratch>(counters_, bytes_);
     return lease(*this, std::move(s));
+}
+
+sweep_scratch::sweep_scratch(std::size_t counters, std::uint32_t bytes) {
+    if (bytes == 1)
+        counter8.resize(counters);
+    else if (bytes == 2)
+        counter16.resize(counters);
+    else
+        counter32.resize(counters);
 }
 
 void scratch_pool::give_back(std::unique_ptr<sweep_scratch> s) {
@@ -178,10 +188,9 @@ bit_set deadlock_losing_with(const game& g, std::vector<std::uint32_t>& level, s
 }
 
 template <class Counter>
-bit_set assumption_trap_with(const game& g, const bit_set& open, const bit_set& z, const bit_set& good_choice,
-                             const bit_set& assumption, const bit_set& assumption_by_target,
-                             std::vector<std::uint32_t>& level, sweep_scratch& scratch, sweep_stats& stats,
-                             Counter* counter) {
+bit_set assumption_trap_with(const game& g, const bit_set& open, const bit_set& good_choice, const Counter* staying,
+                             const bit_set& assumption_by_target, std::vector<std::uint32_t>& level,
+                             sweep_scratch& scratch, sweep_stats& stats, Counter* counter) {
     const node_id first_choice = g.num_states();
     bit_set trap(g.num_states());
     // A choice of an open state without a good reply counts the replies that keep the play in Z
@@ -193,15 +202,10 @@ bit_set assumption_trap_with(const game& g, const bit_set& open, const bit_set& 
     for_each_in_parallel(open, scratch, stats, [&](node_id s, std::vector<node_id>& seeds) {
         std::uint64_t visits = 0;
         for (node_id c : g.choices(s)) {
+            ++visits;
             if (good_choice.contains(c - first_choice)) continue;
-            const auto targets = g.replies(c);
-            const reply_id first = g.reply_edge(c, 0);
-            visits += targets.size();
-            std::uint32_t staying = 0;
-            for (std::uint32_t k = 0; k < targets.size(); ++k)
-                staying += !assumption.contains(first + k) && z.contains(targets[k]);
-            counter[c - first_choice] = static_cast<Counter>(staying);
-            if (staying == 0) {
+            counter[c - first_choice] = staying[c - first_choice];
+            if (staying[c - first_choice] == 0) {
                 trap.insert(s);  // each task owns whole words of `trap`
                 seeds.push_back(s);
                 if (!level.empty()) level[s] = 0;
@@ -294,12 +298,33 @@ bit_set deadlock_losing(const game& g, std::vector<std::uint32_t>& level, sweep_
     return with_counters(scratch, [&](auto* counter) { return deadlock_losing_with(g, level, scratch, stats, counter); });
 }
 
-bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& z, const bit_set& good_choice,
-                        const bit_set& assumption, const bit_set& assumption_by_target,
-                        std::vector<std::uint32_t>& level, sweep_scratch& scratch, sweep_stats& stats) {
+void count_staying(const game& g, const bit_set& z, const bit_set& assumption, sweep_scratch& staying,
+                   sweep_stats& stats) {
+    const node_id first_choice = g.num_states();
+    with_counters(staying, [&](auto* counter) {
+        for_each_in_parallel(z, staying, stats, [&](node_id s, std::vector<node_id>&) {
+            std::uint64_t visits = 0;
+            for (node_id c : g.choices(s)) {
+                const auto targets = g.replies(c);
+                const reply_id first = g.reply_edge(c, 0);
+                visits += targets.size();
+                std::uint32_t count = 0;
+                for (std::uint32_t k = 0; k < targets.size(); ++k)
+                    count += !assumption.contains(first + k) && z.contains(targets[k]);
+                counter[c - first_choice] = static_cast<std::remove_pointer_t<decltype(counter)>>(count);
+            }
+            return visits;
+        });
+    });
+}
+
+bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& good_choice, const sweep_scratch& staying,
+                        const bit_set& assumption_by_target, std::vector<std::uint32_t>& level,
+                        sweep_scratch& scratch, sweep_stats& stats) {
     return with_counters(scratch, [&](auto* counter) {
-        return assumption_trap_with(g, open, z, good_choice, assumption, assumption_by_target, level, scratch, stats,
-                                    counter);
+        using Counter = std::remove_pointer_t<decltype(counter)>;
+        return assumption_trap_with(g, open, good_choice, counters_of<Counter>(staying), assumption_by_target, level,
+                                    scratch, stats, counter);
     });
 }
 

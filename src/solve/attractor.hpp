@@ -19,6 +19,9 @@ namespace gr1x::detail {
 /// as narrow as the game allows (see counter_bytes); only the vector of that width is sized.
 /// Several sweeps run at once, each with its own counters: narrow ones keep them small next to the game.
 struct sweep_scratch {
+    /// With `counters` counters of `bytes` bytes each.
+    sweep_scratch(std::size_t counters, std::uint32_t bytes);
+
     std::vector<std::uint8_t> counter8;
     std::vector<std::uint16_t> counter16;
     std::vector<std::uint32_t> counter32;
@@ -35,6 +38,7 @@ std::uint32_t counter_bytes(const game& g);
 class scratch_pool {
 public:
     scratch_pool(std::size_t counters, std::uint32_t bytes) : counters_(counters), bytes_(bytes) {}
+    std::uint32_t counter_bytes() const { return bytes_; }
 
     class lease {
     public:
@@ -71,18 +75,26 @@ struct sweep_stats {
 /// records nothing.
 bit_set deadlock_losing(const game& g, std::vector<std::uint32_t>& level, sweep_scratch& scratch, sweep_stats& stats);
 
+/// For every choice of a state in Z, the replies that neither satisfy `assumption` nor leave Z:
+/// what assumption_trap counts down, into `staying`'s counters. They depend on Z and the
+/// assumption only, so every round of every goal's least fixpoint in an outer iteration starts
+/// from the same counts.
+void count_staying(const game& g, const bit_set& z, const bit_set& assumption, sweep_scratch& staying,
+                   sweep_stats& stats);
+
 /// For the states of `open` (= Z minus the states already known to reach goal j), the set C
 /// of states from which the environment wins the inner game of environment goal i:
 /// C = μC. { s | some choice c of s has no `good` reply and every reply of c either
 ///               satisfies `assumption`, or leaves Z, or enters C }.
-/// `good_choice` marks the choice nodes with a reply that reaches the goal or Y. The greatest
-/// fixpoint X_i of the GR(1) formula is open \ C. level[s] = the round that reached s (0: the
-/// environment has a move all of whose replies satisfy the assumption or leave Z); an empty
-/// `level` records nothing. `assumption_by_target` is `assumption` over the reply edges in
-/// backward order (see by_target), which the sweep reads front to back.
-bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& z, const bit_set& good_choice,
-                        const bit_set& assumption, const bit_set& assumption_by_target,
-                        std::vector<std::uint32_t>& level, sweep_scratch& scratch, sweep_stats& stats);
+/// `good_choice` marks the choice nodes with a reply that reaches the goal or Y; `staying` holds
+/// count_staying's counts for Z and the assumption, and `assumption_by_target` is the
+/// assumption over the reply edges in backward order (see by_target), which the sweep reads
+/// front to back. The greatest fixpoint X_i of the GR(1) formula is open \ C. level[s] = the
+/// round that reached s (0: the environment has a move all of whose replies satisfy the
+/// assumption or leave Z); an empty `level` records nothing.
+bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& good_choice, const sweep_scratch& staying,
+                        const bit_set& assumption_by_target, std::vector<std::uint32_t>& level,
+                        sweep_scratch& scratch, sweep_stats& stats);
 
 /// A set of reply edges renumbered in the order of game::replies_by_target.
 bit_set by_target(const game& g, const bit_set& replies);

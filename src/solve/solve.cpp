@@ -26,6 +26,7 @@ public:
         tbb::parallel_for(std::size_t{0}, assumptions_.size(), [&](std::size_t a) {
             assumptions_by_target_[a] = detail::by_target(g, env_goals[assumptions_[a]]);
         });
+        staying_.assign(assumptions_.size(), detail::sweep_scratch(g.num_choices(), pool_.counter_bytes()));
     }
 
     solve_result run() {
@@ -53,6 +54,9 @@ public:
         bool lost = !initial_condition_holds(g_, z, options_.init);
         while (!(lost && options_.stop_early)) {
             ++r.outer_iterations;
+            tbb::parallel_for(std::size_t{0}, assumptions_.size(), [&](std::size_t a) {
+                detail::count_staying(g_, z, g_.goals(player::env)[assumptions_[a]], staying_[a], stats_);
+            });
             std::vector<bit_set> reach(k);
             auto goal = [&](std::size_t j) { reach[j] = least_fixpoint(j, z, r.ranks[j], record ? &counter : nullptr); };
             if (record) {
@@ -118,10 +122,9 @@ private:
             open -= y;
             std::vector<bit_set> x(assumptions_.size());
             tbb::parallel_for(std::size_t{0}, assumptions_.size(), [&](std::size_t a) {
-                const bit_set& assumption = g_.goals(player::env)[assumptions_[a]];
                 std::vector<std::uint32_t> none;
                 x[a] = open;
-                x[a] -= detail::assumption_trap(g_, open, z, good_choice, assumption, assumptions_by_target_[a],
+                x[a] -= detail::assumption_trap(g_, open, good_choice, staying_[a], assumptions_by_target_[a],
                                                 counter ? trap_levels_[a] : none, *pool_.acquire(), stats_);
             });
             bit_set fresh(g_.num_states());
@@ -164,6 +167,7 @@ private:
     sweep_stats stats_;
     std::vector<std::uint32_t> assumptions_;  // the environment goals that matter
     std::vector<bit_set> assumptions_by_target_;  // parallel to assumptions_, in backward order
+    std::vector<detail::sweep_scratch> staying_;  // parallel to assumptions_: count_staying for the current Z
     std::vector<std::vector<std::uint32_t>> trap_levels_;  // per assumption, when recording counter data
 };
 
