@@ -60,7 +60,7 @@ decltype(auto) with_counters(sweep_scratch& scratch, F&& f) {
     return f(scratch.counter32.data());
 }
 
-// The scratch's counters as Counter (the width with_counters found in another scratch of the pool).
+// The scratch's counters as Counter: the width with_counters found in a scratch made alike.
 template <class Counter>
 const Counter* counters_of(const sweep_scratch& scratch) {
     if constexpr (sizeof(Counter) == 1) return scratch.counter8.data();
