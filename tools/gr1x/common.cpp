@@ -179,7 +179,7 @@ int run_command(const std::function<int()>& body) {
     // Blocks of 1 MiB and more get mappings of their own, so that freeing one gives it back.
     // By default glibc raises this threshold up to 32 MiB as large blocks are freed, and then
     // the builder's freed arrays stay in the heap beside the game: peak RSS on gridworld_40
-    // (15 M edges, 2 threads) was 16.5-17.3 bytes per edge, with this 15.6-15.8.
+    // (15 M edges, 2 threads) was 16.0-16.5 bytes per edge, with this 15.6-15.8.
     mallopt(M_MMAP_THRESHOLD, 1 << 20);
 #endif
     try {
