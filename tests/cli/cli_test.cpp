@@ -98,6 +98,19 @@ TEST_CASE("check --max-states stops with exit 3 and says how far it got", "[cli]
     CHECK(r.err.find("state limit reached: more than 5 states") != std::string::npos);
 }
 
+TEST_CASE("check exits 3 with a message, not a crash, when memory runs out", "[cli]") {
+#if defined(__SANITIZE_ADDRESS__)
+    WARN("skipped: AddressSanitizer needs more address space than the limit this test sets");
+#else
+    // 2^20 states with 2^20 replies each: far beyond a 60 MB address space (ulimit -v).
+    const std::string spec = write_temp("oom.structuredslugs", "[INPUT]\nx:0...1023\ny:0...1023\n");
+    auto r = run_process("ulimit -v 60000 && " + gr1x_cli + " check --threads 1 " + spec);
+    CHECK(r.exit_code == 3);
+    CHECK(r.out.empty());
+    CHECK(r.err.find("gr1x: error: out of memory") != std::string::npos);
+#endif
+}
+
 TEST_CASE("check -o writes the result atomically and leaves the file alone on failure", "[cli]") {
     const std::string out = "/tmp/gr1x_cli_test_result.json";
     std::remove(out.c_str());
