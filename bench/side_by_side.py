@@ -30,39 +30,39 @@ DEFAULT_GR1X = os.path.join(HERE, "..", "build", "release", "tools", "gr1x")
 
 def run_measured(argv, timeout):
     """Runs argv; returns (exit code, or None after a timeout kill; stdout; stderr; seconds; the child's
-    own peak RSS in KiB, from os.wait4)."""
+    peak RSS in KiB, from os.wait4).
+
+    subprocess starts the child with vfork, so no copy of this interpreter's memory is made: an
+    os.fork here cost 12 ms a run on the 2-core VM of bench/README.md (page-table copies and the
+    copy-on-write faults that follow), added to every tool's time alike. Linux carries the
+    runner's own high-water RSS into the child's peak across exec, so no run reads below it
+    (about 16 MiB)."""
     start = time.monotonic()
     out_file = tempfile.TemporaryFile()
     err_file = tempfile.TemporaryFile()
-    pid = os.fork()
-    if pid == 0:
-        os.dup2(out_file.fileno(), 1)
-        os.dup2(err_file.fileno(), 2)
-        devnull = os.open(os.devnull, os.O_RDONLY)
-        os.dup2(devnull, 0)
-        try:
-            os.execvp(argv[0], argv)
-        finally:
-            os._exit(127)
+    try:
+        child = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=out_file, stderr=err_file)
+    except OSError as e:
+        return 127, "", f"{argv[0]}: {e.strerror}", time.monotonic() - start, 0
     deadline = start + timeout
-    status, usage = 0, None
     while True:
-        done, status, usage = os.wait4(pid, os.WNOHANG)
+        done, status, usage = os.wait4(child.pid, os.WNOHANG)
         if done:
             break
         if time.monotonic() > deadline:
-            os.kill(pid, signal.SIGKILL)
-            _, status, usage = os.wait4(pid, 0)
+            os.kill(child.pid, signal.SIGKILL)
+            _, status, usage = os.wait4(child.pid, 0)
             status = None
             break
-        time.sleep(0.001)
+        time.sleep(0.0002)
     seconds = time.monotonic() - start
+    child.returncode = 0  # reaped above: Popen must not wait for it again
     out_file.seek(0)
     err_file.seek(0)
     out = out_file.read().decode(errors="replace")
     err = err_file.read().decode(errors="replace")
     code = None if status is None else (os.WEXITSTATUS(status) if os.WIFEXITED(status) else -os.WTERMSIG(status))
-    return code, out, err, seconds, usage.ru_maxrss if usage else 0
+    return code, out, err, seconds, usage.ru_maxrss
 
 
 class Tool:
