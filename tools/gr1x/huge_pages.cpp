@@ -1,5 +1,6 @@
 // The gr1x executables' global operator new: blocks of 2 MiB and more start on a 2 MiB boundary
-// and ask for transparent huge pages (madvise: Debian's kernels give them only on request).
+// and ask for transparent huge pages (madvise: where the kernel's THP mode is "madvise", as on
+// the VM of bench/README.md, it gives them only on request).
 // The game's big arrays are written once, front to back, right after they are allocated, and
 // where the first touch of a 4 KiB page is expensive (on the 2-core VM of bench/README.md, about
 // 15 microseconds a page) those faults cost more than the work: with huge pages,
