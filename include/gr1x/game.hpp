@@ -105,7 +105,8 @@ public:
 
     bool is_choice(node_id n) const { return n >= num_states_; }
 
-    /// The choice nodes of state s (its legal environment moves); empty: the environment is deadlocked.
+    /// The choice nodes of state s (its legal environment moves), consecutive node ids; empty:
+    /// the environment is deadlocked.
     std::span<const node_id> choices(node_id s) const { return out(s); }
     /// The targets of choice c (its legal system replies); empty: the system is deadlocked.
     std::span<const node_id> replies(node_id c) const { return out(c); }

@@ -76,7 +76,9 @@ struct counter_data {
     std::vector<std::uint32_t> assumptions;
     /// For each state s removed at iteration k and each system goal j whose least fixpoint
     /// of that iteration did not contain s: the levels of s, one per entry of `assumptions`,
-    /// in the environment's attractor to that assumption inside Z minus the fixpoint.
+    /// in the environment's attractor to that assumption inside Z minus the fixpoint. Levels
+    /// are not consecutive; they only decrease along the environment's attracting moves (each
+    /// reply that stays without meeting the assumption leads to a lower level).
     struct block {
         node_id state;
         std::uint32_t goal;

@@ -52,20 +52,20 @@ struct concurrent {
     }
 };
 
-// Calls f(counter) with the scratch's counters at their width.
+// Calls f(numbers) with the numbers at their width.
 template <class F>
-decltype(auto) with_counters(sweep_scratch& scratch, F&& f) {
-    if (!scratch.counter8.empty()) return f(scratch.counter8.data());
-    if (!scratch.counter16.empty()) return f(scratch.counter16.data());
-    return f(scratch.counter32.data());
+decltype(auto) with_width(narrow_numbers& n, F&& f) {
+    if (!n.n8.empty()) return f(n.n8.data());
+    if (!n.n16.empty()) return f(n.n16.data());
+    return f(n.n32.data());
 }
 
-// The scratch's counters as Counter: the width with_counters found in a scratch made alike.
-template <class Counter>
-const Counter* counters_of(const sweep_scratch& scratch) {
-    if constexpr (sizeof(Counter) == 1) return scratch.counter8.data();
-    else if constexpr (sizeof(Counter) == 2) return scratch.counter16.data();
-    else return scratch.counter32.data();
+// The numbers as Number: the width with_width found in numbers made alike.
+template <class Number, class Numbers>
+auto* numbers_of(Numbers& n) {
+    if constexpr (sizeof(Number) == 1) return n.n8.data();
+    else if constexpr (sizeof(Number) == 2) return n.n16.data();
+    else return n.n32.data();
 }
 
 // Below this many states a level is swept on one thread.
@@ -73,10 +73,12 @@ constexpr std::size_t parallel_level = 4096;
 
 // Sweeps scratch.frontier level by level. visit(policy, t, level, out) inspects the
 // predecessors of a state t that joined at `level` and appends the states that join next.
+// Returns the number of levels swept.
 template <class Visit>
-void sweep_levels(const game& g, sweep_scratch& scratch, sweep_stats& stats, Visit&& visit) {
+std::uint32_t sweep_levels(const game& g, sweep_scratch& scratch, sweep_stats& stats, Visit&& visit) {
     std::uint64_t visits = 0;
-    for (std::uint32_t level = 0; !scratch.frontier.empty(); ++level) {
+    std::uint32_t level = 0;
+    for (; !scratch.frontier.empty(); ++level) {
         scratch.next.clear();
         for (node_id t : scratch.frontier) visits += g.predecessors(t).size();
         if (scratch.frontier.size() >= parallel_level && tbb::this_task_arena::max_concurrency() > 1) {
@@ -95,6 +97,7 @@ void sweep_levels(const game& g, sweep_scratch& scratch, sweep_stats& stats, Vis
         std::swap(scratch.frontier, scratch.next);
     }
     stats.edge_visits += visits;
+    return level;
 }
 
 // Calls visit(s, seeds) for every member s of `members`, in parallel over word-aligned ranges
@@ -137,13 +140,13 @@ scratch_pool::lease scratch_pool::acquire() {
     return lease(*this, std::move(s));
 }
 
-sweep_scratch::sweep_scratch(std::size_t counters, std::uint32_t bytes) {
+narrow_numbers::narrow_numbers(std::size_t size, std::uint32_t bytes) {
     if (bytes == 1)
-        counter8.resize(counters);
+        n8.resize(size);
     else if (bytes == 2)
-        counter16.resize(counters);
+        n16.resize(size);
     else
-        counter32.resize(counters);
+        n32.resize(size);
 }
 
 void scratch_pool::give_back(std::unique_ptr<sweep_scratch> s) {
@@ -184,52 +187,8 @@ bit_set deadlock_losing_with(const game& g, std::vector<std::uint32_t>& level, s
                 out.push_back(s);
             }
     });
+    std::fill(counter, counter + g.num_choices(), Counter{0});  // back to the pool as it came
     return lose;
-}
-
-template <class Counter>
-bit_set assumption_trap_with(const game& g, const bit_set& open, const bit_set& good_choice, const Counter* staying,
-                             const bit_set& assumption_by_target, std::vector<std::uint32_t>& level,
-                             sweep_scratch& scratch, sweep_stats& stats, Counter* counter) {
-    const node_id first_choice = g.num_states();
-    bit_set trap(g.num_states());
-    // A choice of an open state without a good reply counts the replies that keep the play in Z
-    // without satisfying the assumption. Every other counter is 0, which the sweep neither
-    // decrements nor lets fire: the choice cannot let the environment win (a good reply, or an
-    // owner outside `open`), or it has fired already. One counter per edge is all the sweep
-    // reads at random.
-    std::fill(counter, counter + g.num_choices(), Counter{0});
-    for_each_in_parallel(open, scratch, stats, [&](node_id s, std::vector<node_id>& seeds) {
-        std::uint64_t visits = 0;
-        for (node_id c : g.choices(s)) {
-            ++visits;
-            if (good_choice.contains(c - first_choice)) continue;
-            counter[c - first_choice] = staying[c - first_choice];
-            if (staying[c - first_choice] == 0) {
-                trap.insert(s);  // each task owns whole words of `trap`
-                seeds.push_back(s);
-                if (!level.empty()) level[s] = 0;
-                break;
-            }
-        }
-        return visits;
-    });
-    sweep_levels(g, scratch, stats, [&](auto policy, node_id t, std::uint32_t round, std::vector<node_id>& out) {
-        using P = decltype(policy);
-        const auto choices = g.predecessors(t);
-        const std::uint32_t offset = g.predecessor_offset(t);
-        for (std::size_t k = 0; k < choices.size(); ++k) {
-            // The assumption's bits are read front to back, the counters at random.
-            if (assumption_by_target.contains(offset + k)) continue;
-            Counter& pending = counter[choices[k] - first_choice];
-            if (P::load(pending) == 0 || !P::decrement_to_zero(pending)) continue;
-            const node_id s = g.owner(choices[k]);
-            if (!P::claim(trap, s)) continue;
-            if (!level.empty()) level[s] = round + 1;
-            out.push_back(s);
-        }
-    });
-    return trap;
 }
 
 template <class Counter>
@@ -273,6 +232,7 @@ bit_set goal_attractor_with(const game& g, const bit_set& z, const bit_set& goal
             }
         }
     });
+    std::fill(counter, counter + g.num_states(), Counter{0});  // back to the pool as it came
     return reached;
 }
 
@@ -295,42 +255,149 @@ bit_set by_target(const game& g, const bit_set& replies) {
 }
 
 bit_set deadlock_losing(const game& g, std::vector<std::uint32_t>& level, sweep_scratch& scratch, sweep_stats& stats) {
-    return with_counters(scratch, [&](auto* counter) { return deadlock_losing_with(g, level, scratch, stats, counter); });
+    return with_width(scratch.counters, [&](auto* counter) { return deadlock_losing_with(g, level, scratch, stats, counter); });
 }
 
-void count_staying(const game& g, const bit_set& z, const bit_set& assumption, sweep_scratch& staying,
-                   sweep_stats& stats) {
-    const node_id first_choice = g.num_states();
-    with_counters(staying, [&](auto* counter) {
-        for_each_in_parallel(z, staying, stats, [&](node_id s, std::vector<node_id>&) {
-            std::uint64_t visits = 0;
-            for (node_id c : g.choices(s)) {
-                const auto targets = g.replies(c);
-                const reply_id first = g.reply_edge(c, 0);
-                visits += targets.size();
-                std::uint32_t count = 0;
-                for (std::uint32_t k = 0; k < targets.size(); ++k)
-                    count += !assumption.contains(first + k) && z.contains(targets[k]);
-                counter[c - first_choice] = static_cast<std::remove_pointer_t<decltype(counter)>>(count);
-            }
-            return visits;
+assumption_trap::assumption_trap(const game& g, const bit_set& z, const bit_set& assumption,
+                                 const bit_set& assumption_by_target, scratch_pool& pool)
+    : g_(g),
+      z_(z),
+      assumption_(assumption),
+      assumption_by_target_(assumption_by_target),
+      pool_(pool),
+      trap_(g.num_states()),
+      witness_(g.num_states(), pool.counter_bytes()) {}
+
+const bit_set& assumption_trap::update(const bit_set& open, const bit_set& fresh, const bit_set& turned_good,
+                                       const bit_set& good_choice, std::vector<std::uint32_t>& level,
+                                       sweep_stats& stats) {
+    // Isolated: while this round waits for its own parallel loops, its thread must not start
+    // another goal's round, which would lease another scratch (a counter per choice) at once.
+    tbb::this_task_arena::isolate([&] {
+        auto scratch = pool_.acquire();
+        with_width(scratch->counters, [&](auto* counter) {
+            using Counter = std::remove_pointer_t<decltype(counter)>;
+            Counter* witness = numbers_of<Counter>(witness_);
+            const bit_set candidates = drop_invalid(open, fresh, turned_good, witness, *scratch, stats);
+            derive(candidates, good_choice, level, *scratch, stats, counter, witness);
         });
     });
+    return trap_;
 }
 
-bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& good_choice, const sweep_scratch& staying,
-                        const bit_set& assumption_by_target, std::vector<std::uint32_t>& level,
-                        sweep_scratch& scratch, sweep_stats& stats) {
-    return with_counters(scratch, [&](auto* counter) {
-        using Counter = std::remove_pointer_t<decltype(counter)>;
-        return assumption_trap_with(g, open, good_choice, counters_of<Counter>(staying), assumption_by_target, level,
-                                    scratch, stats, counter);
+// Removes from the trap the states that joined Y, those whose witness turned good, and then
+// those whose witness relies on a removed state; returns the removed states still open. Once
+// more than a quarter of the trap goes (on a game without locality nearly every state relies
+// on nearly every other), deriving it anew costs less than following the drops: then it
+// empties the trap and returns all of `open`, as in the first round.
+template <class Counter>
+bit_set assumption_trap::drop_invalid(const bit_set& open, const bit_set& fresh, const bit_set& turned_good,
+                                      const Counter* witness, sweep_scratch& scratch, sweep_stats& stats) {
+    if (!started_) {
+        started_ = true;
+        return open;
+    }
+    auto put_there_by = [&](node_id s, node_id c) { return trap_.contains(s) && witness[s] == static_cast<Counter>(c); };
+    const std::size_t most = trap_.count() / 4;
+    std::atomic<std::size_t> count{0};
+    bit_set dropped(g_.num_states());
+    scratch.frontier.clear();
+    fresh.for_each([&](std::size_t t) {
+        if (trap_.contains(t) && sequential::claim(dropped, t)) scratch.frontier.push_back(static_cast<node_id>(t));
+    });
+    std::uint64_t visits = 0;
+    turned_good.for_each([&](std::size_t k) {
+        const node_id c = g_.num_states() + static_cast<node_id>(k);
+        const node_id s = g_.owner(c);
+        if (put_there_by(s, c) && sequential::claim(dropped, s)) scratch.frontier.push_back(s);
+        ++visits;
+    });
+    stats.edge_visits += visits;
+    count = scratch.frontier.size();
+    sweep_levels(g_, scratch, stats, [&](auto policy, node_id t, std::uint32_t, std::vector<node_id>& out) {
+        using P = decltype(policy);
+        if (count.load(std::memory_order_relaxed) > most) return;
+        const auto choices = g_.predecessors(t);
+        const std::uint32_t offset = g_.predecessor_offset(t);
+        for (std::size_t k = 0; k < choices.size(); ++k) {
+            if (assumption_by_target_.contains(offset + k)) continue;  // a reply the witness need not keep in C
+            const node_id s = g_.owner(choices[k]);
+            if (put_there_by(s, choices[k]) && P::claim(dropped, s)) {
+                count.fetch_add(1, std::memory_order_relaxed);
+                out.push_back(s);
+            }
+        }
+    });
+    if (count.load() > most) {
+        trap_ = bit_set(g_.num_states());
+        return open;
+    }
+    trap_ -= dropped;
+    dropped &= open;
+    return dropped;
+}
+
+template <class Counter>
+void assumption_trap::derive(const bit_set& candidates, const bit_set& good_choice, std::vector<std::uint32_t>& level,
+                             sweep_scratch& scratch, sweep_stats& stats, Counter* counter, Counter* witness) {
+    const node_id first_choice = g_.num_states();
+    const std::uint32_t base = next_level_;
+    // A choice of a candidate without a good reply counts the replies that keep the play in Z
+    // without satisfying the assumption and do not enter the trap kept. Every other counter is
+    // 0, which the sweep neither decrements nor lets fire: the choice cannot let the environment
+    // win (a good reply, or an owner in the trap or outside `open`), or it has fired already.
+    // One counter per edge is all the sweep reads at random.
+    for_each_in_parallel(candidates, scratch, stats, [&](node_id s, std::vector<node_id>& seeds) {
+        std::uint64_t visits = 0;
+        for (node_id c : g_.choices(s)) {
+            ++visits;
+            if (good_choice.contains(c - first_choice)) continue;
+            const auto targets = g_.replies(c);
+            const reply_id first = g_.reply_edge(c, 0);
+            visits += targets.size();
+            std::uint32_t pending = 0;
+            for (std::uint32_t k = 0; k < targets.size(); ++k)
+                pending += !assumption_.contains(first + k) && z_.contains(targets[k]) && !trap_.contains(targets[k]);
+            counter[c - first_choice] = static_cast<Counter>(pending);
+            if (pending == 0) {
+                witness[s] = static_cast<Counter>(c);
+                if (!level.empty()) level[s] = base;
+                seeds.push_back(s);
+                break;
+            }
+        }
+        return visits;
+    });
+    // Only now: the counts above must see the trap kept, without this round's seeds.
+    for (node_id s : scratch.frontier) trap_.insert(s);
+    const std::uint32_t levels =
+        sweep_levels(g_, scratch, stats, [&](auto policy, node_id t, std::uint32_t round, std::vector<node_id>& out) {
+            using P = decltype(policy);
+            const auto choices = g_.predecessors(t);
+            const std::uint32_t offset = g_.predecessor_offset(t);
+            for (std::size_t k = 0; k < choices.size(); ++k) {
+                // The assumption's bits are read front to back, the counters at random.
+                if (assumption_by_target_.contains(offset + k)) continue;
+                Counter& pending = counter[choices[k] - first_choice];
+                if (P::load(pending) == 0 || !P::decrement_to_zero(pending)) continue;
+                const node_id s = g_.owner(choices[k]);
+                if (!P::claim(trap_, s)) continue;
+                witness[s] = static_cast<Counter>(choices[k]);
+                if (!level.empty()) level[s] = base + round + 1;
+                out.push_back(s);
+            }
+        });
+    next_level_ = base + levels + 1;
+    // The scratch goes back to the pool with every counter 0.
+    for_each_in_parallel(candidates, scratch, stats, [&](node_id s, std::vector<node_id>&) {
+        for (node_id c : g_.choices(s)) counter[c - first_choice] = 0;
+        return std::uint64_t{0};
     });
 }
 
 bit_set goal_attractor(const game& g, const bit_set& z, const bit_set& goal, std::vector<std::uint32_t>& rank,
                        sweep_scratch& scratch, sweep_stats& stats) {
-    return with_counters(scratch, [&](auto* counter) { return goal_attractor_with(g, z, goal, rank, scratch, stats, counter); });
+    return with_width(scratch.counters, [&](auto* counter) { return goal_attractor_with(g, z, goal, rank, scratch, stats, counter); });
 }
 
 }  // namespace gr1x::detail

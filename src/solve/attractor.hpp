@@ -15,16 +15,23 @@
 
 namespace gr1x::detail {
 
-/// Memory one sweep needs: a counter per choice node (or state) and two frontiers. Counters are
-/// as narrow as the game allows (see counter_bytes); only the vector of that width is sized.
-/// Several sweeps run at once, each with its own counters: narrow ones keep them small next to the game.
-struct sweep_scratch {
-    /// With `counters` counters of `bytes` bytes each.
-    sweep_scratch(std::size_t counters, std::uint32_t bytes);
+/// One number per node, as narrow as the game allows (see counter_bytes): only the vector of
+/// that width is sized. Several sweeps run at once, each with its own numbers: narrow ones keep
+/// them small next to the game.
+struct narrow_numbers {
+    narrow_numbers(std::size_t size, std::uint32_t bytes);
 
-    std::vector<std::uint8_t> counter8;
-    std::vector<std::uint16_t> counter16;
-    std::vector<std::uint32_t> counter32;
+    std::vector<std::uint8_t> n8;
+    std::vector<std::uint16_t> n16;
+    std::vector<std::uint32_t> n32;
+};
+
+/// Memory one sweep needs: a counter per choice node (or state) and two frontiers.
+struct sweep_scratch {
+    /// With `size` counters of `bytes` bytes each.
+    sweep_scratch(std::size_t size, std::uint32_t bytes) : counters(size, bytes) {}
+
+    narrow_numbers counters;
     std::vector<node_id> frontier;
     std::vector<node_id> next;
 };
@@ -34,7 +41,9 @@ struct sweep_scratch {
 std::uint32_t counter_bytes(const game& g);
 
 /// Hands out scratch memory to concurrent sweeps (a thread-local buffer is not safe: a thread
-/// that waits inside a nested parallel loop may start another sweep).
+/// that waits inside a nested parallel loop may start another sweep). Every scratch it hands
+/// out has all its counters at 0, and every sweep gives its scratch back so: the assumption
+/// trap touches only the counters of the states it looks at.
 class scratch_pool {
 public:
     scratch_pool(std::size_t counters, std::uint32_t bytes) : counters_(counters), bytes_(bytes) {}
@@ -75,26 +84,57 @@ struct sweep_stats {
 /// records nothing.
 bit_set deadlock_losing(const game& g, std::vector<std::uint32_t>& level, sweep_scratch& scratch, sweep_stats& stats);
 
-/// For every choice of a state in Z, the replies that neither satisfy `assumption` nor leave Z:
-/// what assumption_trap counts down, into `staying`'s counters. They depend on Z and the
-/// assumption only, so every round of every goal's least fixpoint in an outer iteration starts
-/// from the same counts.
-void count_staying(const game& g, const bit_set& z, const bit_set& assumption, sweep_scratch& staying,
-                   sweep_stats& stats);
-
 /// For the states of `open` (= Z minus the states already known to reach goal j), the set C
 /// of states from which the environment wins the inner game of environment goal i:
 /// C = μC. { s | some choice c of s has no `good` reply and every reply of c either
-///               satisfies `assumption`, or leaves Z, or enters C }.
-/// `good_choice` marks the choice nodes with a reply that reaches the goal or Y; `staying` holds
-/// count_staying's counts for Z and the assumption, and `assumption_by_target` is the
-/// assumption over the reply edges in backward order (see by_target), which the sweep reads
-/// front to back. The greatest fixpoint X_i of the GR(1) formula is open \ C. level[s] = the
-/// round that reached s (0: the environment has a move all of whose replies satisfy the
-/// assumption or leave Z); an empty `level` records nothing.
-bit_set assumption_trap(const game& g, const bit_set& open, const bit_set& good_choice, const sweep_scratch& staying,
-                        const bit_set& assumption_by_target, std::vector<std::uint32_t>& level,
-                        sweep_scratch& scratch, sweep_stats& stats);
+///               satisfies the assumption, or leaves Z, or enters C }.
+/// The greatest fixpoint X_i of the GR(1) formula is open \ C.
+///
+/// One object serves all rounds of one goal's least fixpoint. From round to round `open` only
+/// loses the states that joined Y and `good` only gains the choices into them, so C only
+/// shrinks. Each state of C keeps the choice that put it there (its witness); a round drops the
+/// states that joined Y or whose witness turned good, then, transitively, those whose witness
+/// has a reply (staying in Z without the assumption) into a dropped state, and derives C again
+/// from the states kept, looking only at the dropped states still open. Every state kept is
+/// still in C (its witness's replies lead to states kept, derived before it), and C is the least
+/// fixpoint above them, so a round costs the edges around the states that changed instead of
+/// every edge of `open`. When more than a quarter of C would go, the round derives C anew.
+class assumption_trap {
+public:
+    /// `assumption` is the assumption over the reply edges and `assumption_by_target` the same
+    /// in backward order (see by_target). Each round leases its scratch from `pool`.
+    assumption_trap(const game& g, const bit_set& z, const bit_set& assumption, const bit_set& assumption_by_target,
+                    scratch_pool& pool);
+
+    /// C for this round. `fresh` = the states that joined Y in the last round and `turned_good`
+    /// the choices (numbered from 0) that turned good by a reply into them, both empty in the
+    /// first round; `good_choice` marks the choices with a reply that reaches the goal or Y.
+    /// level[s] grows along derivations: each reply of the witness of s that stays in Z without
+    /// the assumption leads to a state of C with a lower level; an empty `level` records nothing.
+    const bit_set& update(const bit_set& open, const bit_set& fresh, const bit_set& turned_good,
+                          const bit_set& good_choice, std::vector<std::uint32_t>& level, sweep_stats& stats);
+
+private:
+    template <class Counter>
+    bit_set drop_invalid(const bit_set& open, const bit_set& fresh, const bit_set& turned_good,
+                         const Counter* witness, sweep_scratch& scratch, sweep_stats& stats);
+    template <class Counter>
+    void derive(const bit_set& candidates, const bit_set& good_choice, std::vector<std::uint32_t>& level,
+                sweep_scratch& scratch, sweep_stats& stats, Counter* counter, Counter* witness);
+
+    const game& g_;
+    const bit_set& z_;
+    const bit_set& assumption_;
+    const bit_set& assumption_by_target_;
+    scratch_pool& pool_;
+    bit_set trap_;
+    // Per state of trap_: the choice that put it there, as its node id modulo 2^(8 * bytes).
+    // A state's choices are consecutive node ids, fewer than that (counter_bytes), so the low
+    // bits tell them apart.
+    narrow_numbers witness_;
+    std::uint32_t next_level_ = 0;
+    bool started_ = false;
+};
 
 /// A set of reply edges renumbered in the order of game::replies_by_target.
 bit_set by_target(const game& g, const bit_set& replies);

@@ -26,7 +26,6 @@ public:
         tbb::parallel_for(std::size_t{0}, assumptions_.size(), [&](std::size_t a) {
             assumptions_by_target_[a] = detail::by_target(g, env_goals[assumptions_[a]]);
         });
-        staying_.assign(assumptions_.size(), detail::sweep_scratch(g.num_choices(), pool_.counter_bytes()));
     }
 
     solve_result run() {
@@ -54,9 +53,6 @@ public:
         bool lost = !initial_condition_holds(g_, z, options_.init);
         while (!(lost && options_.stop_early)) {
             ++r.outer_iterations;
-            tbb::parallel_for(std::size_t{0}, assumptions_.size(), [&](std::size_t a) {
-                detail::count_staying(g_, z, g_.goals(player::env)[assumptions_[a]], staying_[a], stats_);
-            });
             std::vector<bit_set> reach(k);
             auto goal = [&](std::size_t j) { reach[j] = least_fixpoint(j, z, r.ranks[j], record ? &counter : nullptr); };
             if (record) {
@@ -116,18 +112,24 @@ private:
                     }
             }
         });
+        std::vector<detail::assumption_trap> traps;
+        traps.reserve(assumptions_.size());
+        for (std::size_t a = 0; a < assumptions_.size(); ++a)
+            traps.emplace_back(g_, z, g_.goals(player::env)[assumptions_[a]], assumptions_by_target_[a], pool_);
         bit_set y(g_.num_states());
+        bit_set fresh(g_.num_states());         // the states that joined Y in the last round
+        bit_set turned_good(g_.num_choices());  // the choices that turned good by a reply into them
         for (std::uint32_t round = 0;; ++round) {
             bit_set open = z;
             open -= y;
+            if (open.empty()) break;  // every state of Z reaches the goal
             std::vector<bit_set> x(assumptions_.size());
             tbb::parallel_for(std::size_t{0}, assumptions_.size(), [&](std::size_t a) {
                 std::vector<std::uint32_t> none;
                 x[a] = open;
-                x[a] -= detail::assumption_trap(g_, open, good_choice, staying_[a], assumptions_by_target_[a],
-                                                counter ? trap_levels_[a] : none, *pool_.acquire(), stats_);
+                x[a] -= traps[a].update(open, fresh, turned_good, good_choice, counter ? trap_levels_[a] : none, stats_);
             });
-            bit_set fresh(g_.num_states());
+            fresh = bit_set(g_.num_states());
             for (std::size_t a = 0; a < x.size(); ++a) {
                 x[a] -= fresh;
                 if (record)
@@ -139,10 +141,15 @@ private:
             }
             if (fresh.empty()) break;
             y |= fresh;
+            turned_good = bit_set(g_.num_choices());
             fresh.for_each([&](std::size_t t) {
                 const auto preds = g_.predecessors(static_cast<node_id>(t));
                 visits += preds.size();
-                for (node_id c : preds) good_choice.insert(c - first_choice);
+                for (node_id c : preds)
+                    if (!good_choice.contains(c - first_choice)) {
+                        good_choice.insert(c - first_choice);
+                        turned_good.insert(c - first_choice);
+                    }
             });
         }
         stats_.edge_visits += visits;
@@ -167,7 +174,6 @@ private:
     sweep_stats stats_;
     std::vector<std::uint32_t> assumptions_;  // the environment goals that matter
     std::vector<bit_set> assumptions_by_target_;  // parallel to assumptions_, in backward order
-    std::vector<detail::sweep_scratch> staying_;  // parallel to assumptions_: count_staying for the current Z
     std::vector<std::vector<std::uint32_t>> trap_levels_;  // per assumption, when recording counter data
 };
 

@@ -4,7 +4,9 @@
 #include <gr1x/solve.hpp>
 
 #include <catch2/catch.hpp>
+#include <tbb/task_arena.h>
 
+#include <random>
 #include <string>
 #include <vector>
 
@@ -210,4 +212,116 @@ TEST_CASE("by_target renumbers a set of reply edges in the order of the predeces
     }
     // Into state 0 come replies 1 (in the goal) and 3; into state 1, replies 0 and 2 (in the goal).
     CHECK(members(renumbered) == std::vector<bool>{true, false, false, true});
+}
+
+namespace {
+
+// A random game for the assumption trap: `states` states with 1-3 choices of 0-3 replies, each
+// reply satisfying the assumption with probability 1/3.
+game random_trap_game(std::mt19937& rng, std::uint32_t states) {
+    std::uniform_int_distribution<std::uint32_t> target(0, states - 1), choices(1, 3), replies(0, 3), third(0, 2);
+    std::vector<std::vector<choice>> all(states);
+    for (auto& state : all) {
+        state.resize(choices(rng));
+        for (choice& c : state) {
+            c.resize(replies(rng));
+            for (reply& r : c) r = {target(rng), third(rng) == 0 ? "1" : "0", "0"};
+        }
+    }
+    return make_game(all, {{0}});
+}
+
+// The trap's defining property, checked on its result: C is the least set such that each state
+// in it has a choice without a good reply all of whose replies satisfy the assumption, leave Z
+// or enter C; and the levels are a witness of leastness (such a choice whose replies that stay
+// without the assumption all enter C at lower levels).
+bit_set trap_by_definition(const game& g, const bit_set& z, const bit_set& open, const bit_set& good_choice) {
+    const bit_set& assumption = g.goals(player::env)[0];
+    bit_set c(g.num_states());
+    for (bool grew = true; grew;) {
+        grew = false;
+        open.for_each([&](std::size_t s) {
+            if (c.contains(s)) return;
+            for (node_id ch : g.choices(static_cast<node_id>(s))) {
+                if (good_choice.contains(ch - g.num_states())) continue;
+                bool all = true;
+                for (std::uint32_t k = 0; k < g.replies(ch).size(); ++k) {
+                    const node_id t = g.replies(ch)[k];
+                    all = all && (assumption.contains(g.reply_edge(ch, k)) || !z.contains(t) || c.contains(t));
+                }
+                if (all) {
+                    c.insert(s);
+                    grew = true;
+                    return;
+                }
+            }
+        });
+    }
+    return c;
+}
+
+bool levels_decrease(const game& g, const bit_set& z, const bit_set& trap, const bit_set& good_choice,
+                     const std::vector<std::uint32_t>& level) {
+    const bit_set& assumption = g.goals(player::env)[0];
+    bool ok = true;
+    trap.for_each([&](std::size_t s) {
+        bool witnessed = false;
+        for (node_id ch : g.choices(static_cast<node_id>(s))) {
+            if (good_choice.contains(ch - g.num_states())) continue;
+            bool lower = true;
+            for (std::uint32_t k = 0; k < g.replies(ch).size(); ++k) {
+                const node_id t = g.replies(ch)[k];
+                if (assumption.contains(g.reply_edge(ch, k)) || !z.contains(t)) continue;
+                lower = lower && trap.contains(t) && level[t] < level[s];
+            }
+            witnessed = witnessed || lower;
+        }
+        ok = ok && witnessed;
+    });
+    return ok;
+}
+
+}  // namespace
+
+// The solver's rounds, played on random games: Y grows by random states of `open`, the choices
+// with a reply into Y turn good, and the trap kept from round to round must equal the trap by
+// its definition. Large games take the parallel paths (frontiers of 4096 states and more).
+TEST_CASE("the assumption trap kept across rounds is the trap of each round", "[solve][trap]") {
+    std::mt19937 rng(7);
+    for (std::uint32_t trial = 0; trial < 300; ++trial) {
+        const std::uint32_t states = trial % 50 == 49 ? 40000 : 2 + trial % 60;
+        const game g = random_trap_game(rng, states);
+        bit_set z(g.num_states());
+        std::bernoulli_distribution in_z(0.85), joins(0.2);
+        for (node_id s = 0; s < g.num_states(); ++s) z.assign(s, in_z(rng));
+        const bit_set assumption_by_target = detail::by_target(g, g.goals(player::env)[0]);
+        detail::scratch_pool pool(std::max(g.num_states(), g.num_choices()), detail::counter_bytes(g));
+        detail::sweep_stats stats;
+        tbb::task_arena arena(2);
+        arena.execute([&] {
+            detail::assumption_trap trap(g, z, g.goals(player::env)[0], assumption_by_target, pool);
+            bit_set open = z, fresh(g.num_states()), good_choice(g.num_choices());
+            bit_set turned_good(g.num_choices());
+            std::vector<std::uint32_t> level(g.num_states(), no_rank);
+            for (int round = 0; round < 6 && !open.empty(); ++round) {
+                INFO("trial " << trial << ", round " << round);
+                const bit_set& got = trap.update(open, fresh, turned_good, good_choice, level, stats);
+                REQUIRE(got == trap_by_definition(g, z, open, good_choice));
+                REQUIRE(levels_decrease(g, z, got, good_choice, level));
+                // Next round: some states join Y (the trap's states among them), and the
+                // choices into them turn good.
+                fresh = bit_set(g.num_states());
+                open.for_each([&](std::size_t s) { fresh.assign(s, joins(rng)); });
+                open -= fresh;
+                turned_good = bit_set(g.num_choices());
+                fresh.for_each([&](std::size_t t) {
+                    for (node_id c : g.predecessors(static_cast<node_id>(t)))
+                        if (!good_choice.contains(c - g.num_states())) {
+                            good_choice.insert(c - g.num_states());
+                            turned_good.insert(c - g.num_states());
+                        }
+                });
+            }
+        });
+    }
 }
