@@ -287,9 +287,9 @@ const bit_set& assumption_trap::update(const bit_set& open, const bit_set& fresh
 
 // Removes from the trap the states that joined Y, those whose witness turned good, and then
 // those whose witness relies on a removed state; returns the removed states still open. Once
-// more than a quarter of the trap goes (on a game without locality nearly every state relies
-// on nearly every other), deriving it anew costs less than following the drops: then it
-// empties the trap and returns all of `open`, as in the first round.
+// more than half of the trap goes (on a game without locality nearly every state relies on
+// nearly every other), deriving it anew costs less than following the drops: then it empties
+// the trap and returns all of `open`, as in the first round.
 template <class Counter>
 bit_set assumption_trap::drop_invalid(const bit_set& open, const bit_set& fresh, const bit_set& turned_good,
                                       const Counter* witness, sweep_scratch& scratch, sweep_stats& stats) {
@@ -298,7 +298,7 @@ bit_set assumption_trap::drop_invalid(const bit_set& open, const bit_set& fresh,
         return open;
     }
     auto put_there_by = [&](node_id s, node_id c) { return trap_.contains(s) && witness[s] == static_cast<Counter>(c); };
-    const std::size_t most = trap_.count() / 4;
+    const std::size_t most = trap_.count() / 2;
     std::atomic<std::size_t> count{0};
     bit_set dropped(g_.num_states());
     scratch.frontier.clear();

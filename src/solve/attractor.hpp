@@ -98,7 +98,7 @@ bit_set deadlock_losing(const game& g, std::vector<std::uint32_t>& level, sweep_
 /// from the states kept, looking only at the dropped states still open. Every state kept is
 /// still in C (its witness's replies lead to states kept, derived before it), and C is the least
 /// fixpoint above them, so a round costs the edges around the states that changed instead of
-/// every edge of `open`. When more than a quarter of C would go, the round derives C anew.
+/// every edge of `open`. When more than half of C would go, the round derives C anew.
 class assumption_trap {
 public:
     /// `assumption` is the assumption over the reply edges and `assumption_by_target` the same
