@@ -140,6 +140,9 @@ scratch_pool::lease scratch_pool::acquire() {
     return lease(*this, std::move(s));
 }
 
+scratch_pool::scratch_pool(const game& g)
+    : counters_(std::max(g.num_states(), g.num_choices())), bytes_(detail::counter_bytes(g)) {}
+
 narrow_numbers::narrow_numbers(std::size_t size, std::uint32_t bytes) {
     if (bytes == 1)
         n8.resize(size);
@@ -393,6 +396,18 @@ void assumption_trap::derive(const bit_set& candidates, const bit_set& good_choi
         for (node_id c : g_.choices(s)) counter[c - first_choice] = 0;
         return std::uint64_t{0};
     });
+}
+
+std::uint64_t mark_good(const game& g, const bit_set& fresh, bit_set& good_choice, bit_set& turned_good) {
+    const node_id first_choice = g.num_states();
+    std::uint64_t visits = 0;
+    fresh.for_each([&](std::size_t t) {
+        const auto preds = g.predecessors(static_cast<node_id>(t));
+        visits += preds.size();
+        for (node_id c : preds)
+            if (sequential::claim(good_choice, c - first_choice)) turned_good.insert(c - first_choice);
+    });
+    return visits;
 }
 
 bit_set goal_attractor(const game& g, const bit_set& z, const bit_set& goal, std::vector<std::uint32_t>& rank,

@@ -46,7 +46,8 @@ std::uint32_t counter_bytes(const game& g);
 /// trap touches only the counters of the states it looks at.
 class scratch_pool {
 public:
-    scratch_pool(std::size_t counters, std::uint32_t bytes) : counters_(counters), bytes_(bytes) {}
+    /// Scratch for every sweep on `g`: a counter per state or per choice, of counter_bytes(g).
+    explicit scratch_pool(const game& g);
     std::uint32_t counter_bytes() const { return bytes_; }
 
     class lease {
@@ -135,6 +136,11 @@ private:
     std::uint32_t next_level_ = 0;
     bool started_ = false;
 };
+
+/// After the states of `fresh` joined Y: marks the choices with a reply into them good, and
+/// those that were not good before in `turned_good` too (both numbered from 0). Returns the
+/// edges looked at.
+std::uint64_t mark_good(const game& g, const bit_set& fresh, bit_set& good_choice, bit_set& turned_good);
 
 /// A set of reply edges renumbered in the order of game::replies_by_target.
 bit_set by_target(const game& g, const bit_set& replies);

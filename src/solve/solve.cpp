@@ -16,7 +16,7 @@ using detail::sweep_stats;
 class gr1_solver {
 public:
     gr1_solver(const game& g, const solve_options& o)
-        : g_(g), options_(o), pool_(std::max(g.num_states(), g.num_choices()), detail::counter_bytes(g)) {
+        : g_(g), options_(o), pool_(g) {
         // An assumption that every step satisfies adds nothing to the disjunction over
         // assumptions (its greatest fixpoint is contained in every other one).
         const auto& env_goals = g.goals(player::env);
@@ -142,15 +142,7 @@ private:
             if (fresh.empty()) break;
             y |= fresh;
             turned_good = bit_set(g_.num_choices());
-            fresh.for_each([&](std::size_t t) {
-                const auto preds = g_.predecessors(static_cast<node_id>(t));
-                visits += preds.size();
-                for (node_id c : preds)
-                    if (!good_choice.contains(c - first_choice)) {
-                        good_choice.insert(c - first_choice);
-                        turned_good.insert(c - first_choice);
-                    }
-            });
+            visits += detail::mark_good(g_, fresh, good_choice, turned_good);
         }
         stats_.edge_visits += visits;
         // The last round added nothing: every open state is in every trap, at the levels kept.

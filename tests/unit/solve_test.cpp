@@ -295,7 +295,7 @@ TEST_CASE("the assumption trap kept across rounds is the trap of each round", "[
         std::bernoulli_distribution in_z(0.85), joins(0.2);
         for (node_id s = 0; s < g.num_states(); ++s) z.assign(s, in_z(rng));
         const bit_set assumption_by_target = detail::by_target(g, g.goals(player::env)[0]);
-        detail::scratch_pool pool(std::max(g.num_states(), g.num_choices()), detail::counter_bytes(g));
+        detail::scratch_pool pool(g);
         detail::sweep_stats stats;
         tbb::task_arena arena(2);
         arena.execute([&] {
@@ -314,13 +314,7 @@ TEST_CASE("the assumption trap kept across rounds is the trap of each round", "[
                 open.for_each([&](std::size_t s) { fresh.assign(s, joins(rng)); });
                 open -= fresh;
                 turned_good = bit_set(g.num_choices());
-                fresh.for_each([&](std::size_t t) {
-                    for (node_id c : g.predecessors(static_cast<node_id>(t)))
-                        if (!good_choice.contains(c - g.num_states())) {
-                            good_choice.insert(c - g.num_states());
-                            turned_good.insert(c - g.num_states());
-                        }
-                });
+                detail::mark_good(g, fresh, good_choice, turned_good);
             }
         });
     }
