@@ -22,6 +22,7 @@
 #include <memory>
 #include <string>
 #include <unordered_map>
+#include <utility>
 
 namespace gr1x {
 namespace {
@@ -322,6 +323,7 @@ private:
     }
 
     game finish() {
+        drop_scratch();
         const std::size_t replies = reply_targets_.size();
         parts_.packed_states = table_.release_states();
         const std::uint32_t states = static_cast<std::uint32_t>(parts_.choice_begin.size() - 1);
@@ -330,7 +332,7 @@ private:
             auto& out = p == 0 ? parts_.env_goals : parts_.sys_goals;
             for (const goal_program& g : c_.goals[p]) {
                 if (g.kind == goal_program::reads::step) {
-                    out.push_back(to_bit_set(step_bits_[step_index++]));
+                    out.push_back(to_bit_set(std::exchange(step_bits_[step_index++], {})));
                     continue;
                 }
                 if (g.kind == goal_program::reads::nothing) {
@@ -353,6 +355,19 @@ private:
         reply_targets_.move_into(parts_.reply_target, parts_.reply_begin.size() - 1);
         release_freed_memory();
         return game(std::move(parts_));
+    }
+
+    // The expanders' caches, the batches and the merge's scratch are not needed once every state
+    // is expanded: freed before the goals' bit sets and the graph's arrays are allocated (and
+    // before the trim), they keep the peak down (gridworld_28: 17.2 -> 16.5 bytes per edge).
+    void drop_scratch() {
+        experts_.clear();
+        ring_ = {};
+        frontier_ = {};
+        last_serial_ = {};
+        sorted_ = {};
+        other_ = {};
+        choice_by_hash_ = {};
     }
 
     // The goal evaluated on every state, read as the current (offset 0) or next (offset n) values.
