@@ -44,6 +44,10 @@ struct solve_options {
     /// Keep what counterstrategy extraction needs (see counter_data). The system goals are
     /// then solved one after the other, to bound the memory this takes.
     bool record_counter_data = false;
+    /// Throw limit_error, before solving, when the game and the solver's working memory
+    /// (solve_memory_bytes) together need more bytes than this; 0 = three quarters of the
+    /// physical memory.
+    std::uint64_t max_memory_bytes = 0;
     /// Called on the calling thread after each outer iteration.
     std::function<void(const solve_progress&)> progress;
 };
@@ -110,7 +114,14 @@ struct solve_result {
     std::uint64_t edge_visits = 0;  ///< edges inspected by all attractor sweeps
 };
 
+/// Throws limit_error when the memory limit of `options` is too small (see max_memory_bytes).
 solve_result solve(const game& g, const solve_options& options = {});
+
+/// About the most bytes solve(g, options) allocates beyond the game: the ranks and counter
+/// data it keeps (the counterstrategy's blocks excepted: they depend on the result), and for
+/// each system goal solved at the same time (as many as threads, one when recording counter
+/// data) its sets, traps and sweep scratch.
+std::uint64_t solve_memory_bytes(const game& g, const solve_options& options);
 
 /// Whether the initial condition holds with `winning` as the winning region.
 bool initial_condition_holds(const game& g, const bit_set& winning, init_mode mode);

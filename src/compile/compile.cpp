@@ -4,6 +4,7 @@
 #include "compile/program.hpp"
 #include "compile/state_table.hpp"
 #include "core/arena.hpp"
+#include "core/memory_limit.hpp"
 
 #include <gr1x/compile.hpp>
 #include <gr1x/error.hpp>
@@ -12,7 +13,6 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_pipeline.h>
 
-#include <unistd.h>
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
@@ -124,18 +124,11 @@ void release_freed_memory() {
 #endif
 }
 
-std::uint64_t physical_memory() {
-    const long pages = sysconf(_SC_PHYS_PAGES);
-    const long page_size = sysconf(_SC_PAGE_SIZE);
-    return pages > 0 && page_size > 0 ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page_size)
-                                      : std::uint64_t{8} << 30;
-}
-
 class builder {
 public:
     builder(const spec& s, const compile_options& o)
         : c_(s, o.drop_unread_variables), options_(o), table_(c_.layout.words), experts_([this] { return expander(c_); }) {
-        memory_limit_ = o.max_memory_bytes ? o.max_memory_bytes : physical_memory() / 4 * 3;
+        memory_limit_ = detail::memory_limit(o.max_memory_bytes);
         parts_.layout = c_.layout;
         parts_.choice_begin = {0};
         parts_.reply_begin = {0};

@@ -43,7 +43,8 @@ play_game::play_game(gr1x::spec s, const play_options& options) : spec_(std::mov
                                           .threads = options.threads,
                                           .stop_early = false,
                                           .record_ranks = true,
-                                          .record_counter_data = true});
+                                          .record_counter_data = true,
+                                          .max_memory_bytes = options.max_memory_bytes});
     if (solved.realizable)
         strategy_ = extract_strategy(spec_, g, solved, init_);
     else

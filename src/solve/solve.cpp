@@ -1,11 +1,15 @@
 #include "core/arena.hpp"
+#include "core/memory_limit.hpp"
 #include "solve/attractor.hpp"
 
+#include <gr1x/error.hpp>
 #include <gr1x/solve.hpp>
 
+#include <tbb/info.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <string>
 
 namespace gr1x {
 namespace {
@@ -200,7 +204,39 @@ std::uint64_t count_winning_initial(const game& g, const bit_set& winning) {
         std::count_if(states.begin(), states.end(), [&](node_id s) { return winning.contains(s); }));
 }
 
+std::uint64_t solve_memory_bytes(const game& g, const solve_options& options) {
+    const std::uint64_t states = g.num_states(), choices = g.num_choices();
+    const std::uint64_t goals = g.goals(player::sys).size();
+    const auto& env_goals = g.goals(player::env);
+    const std::uint64_t assumptions = static_cast<std::uint64_t>(
+        std::count_if(env_goals.begin(), env_goals.end(), [](const bit_set& e) { return e.count() != e.size(); }));
+    const std::uint64_t counter = detail::counter_bytes(g);
+    const std::uint64_t state_set = states / 8 + 8, choice_set = choices / 8 + 8;
+    // A sweep's counters, and its frontier and next frontier of states.
+    const std::uint64_t scratch = std::max(states, choices) * counter + 2 * sizeof(node_id) * states;
+    // good and turned-good choices; open, Y, the fresh states and a set per assumption; per
+    // assumption a trap with its witnesses, and the scratch of its update.
+    const std::uint64_t per_goal = 2 * choice_set + (3 + assumptions) * state_set +
+                                   assumptions * (state_set + states * counter) + std::max<std::uint64_t>(assumptions, 1) * scratch;
+    // TBB runs no more threads than cores, whatever the arena's slots.
+    const auto cores = static_cast<unsigned>(tbb::info::default_concurrency());
+    const unsigned threads = options.threads ? std::min(options.threads, cores) : cores;
+    const std::uint64_t at_once = options.record_counter_data ? 1 : std::min<std::uint64_t>(std::max<std::uint64_t>(goals, 1), threads);
+    // Z and its next value, the safe and the winning region, and each goal's least fixpoint;
+    // the assumptions in backward order; the deadlock attractor's scratch.
+    std::uint64_t kept = (4 + goals) * state_set + assumptions * (g.num_replies() / 8 + 8) + scratch;
+    if (options.record_ranks) kept += goals * states * 2 * sizeof(std::uint32_t);
+    if (options.record_counter_data) kept += states * 2 * sizeof(std::uint32_t) + assumptions * states * sizeof(std::uint32_t);
+    return kept + at_once * per_goal;
+}
+
 solve_result solve(const game& g, const solve_options& options) {
+    const std::uint64_t limit = detail::memory_limit(options.max_memory_bytes);
+    const std::uint64_t game_bytes = g.memory_bytes(), solver_bytes = solve_memory_bytes(g, options);
+    if (game_bytes + solver_bytes > limit)
+        throw limit_error("memory limit reached: solving needs about " + std::to_string(solver_bytes >> 20) +
+                          " MiB beside the game's " + std::to_string(game_bytes >> 20) + " MiB, more than the limit of " +
+                          std::to_string(limit >> 20) + " MiB");
     return detail::arena_for(options.threads).execute([&] { return gr1_solver(g, options).run(); });
 }
 

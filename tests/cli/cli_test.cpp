@@ -98,6 +98,19 @@ TEST_CASE("check --max-states stops with exit 3 and says how far it got", "[cli]
     CHECK(r.err.find("state limit reached: more than 5 states") != std::string::npos);
 }
 
+TEST_CASE("the memory limit counts the solver's memory beside the game's", "[cli]") {
+    // 200 000 states and 16 guarantees: a game of about 12 MiB; a strategy's ranks need 8 bytes
+    // per state and guarantee (about 24 MiB) more, the check alone about 2 MiB on one thread.
+    std::string text = "[OUTPUT]\nx:0...199999\n[SYS_INIT]\nx = 0\n[SYS_TRANS]\nx' = x + 1 | x' = 0\n[SYS_LIVENESS]\n";
+    for (int k = 0; k < 16; ++k) text += "x = " + std::to_string(k) + "\n";
+    const std::string spec = write_temp("many_goals.structuredslugs", text);
+    const auto check = run_process(gr1x_cli + " check --threads 1 --max-memory 24 " + spec);
+    CHECK(check.exit_code == 10);
+    const auto synth = run_process(gr1x_cli + " synth --threads 1 --max-memory 24 " + spec + " -o /dev/null");
+    CHECK(synth.exit_code == 3);
+    CHECK(synth.err.find("memory limit reached: solving needs about") != std::string::npos);
+}
+
 TEST_CASE("check exits 3 with a message, not a crash, when memory runs out", "[cli]") {
 #if defined(__SANITIZE_ADDRESS__)
     WARN("skipped: AddressSanitizer needs more address space than the limit this test sets");

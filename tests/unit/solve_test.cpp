@@ -1,9 +1,11 @@
 #include "solve/attractor.hpp"
 #include "support/game_helpers.hpp"
 
+#include <gr1x/error.hpp>
 #include <gr1x/solve.hpp>
 
 #include <catch2/catch.hpp>
+#include <tbb/info.h>
 #include <tbb/task_arena.h>
 
 #include <random>
@@ -121,6 +123,24 @@ TEST_CASE("generalized goals must all recur; the environment may block by waitin
     std::vector<std::vector<choice>> no_assumption = waiting;
     no_assumption[0][0][0] = reply{0, "1", "0"};
     CHECK_FALSE(solve_all(make_game(no_assumption, {{0}})).realizable);
+}
+
+TEST_CASE("solve stops with limit_error when the game and the solver's memory exceed the limit", "[solve]") {
+    // Two states, two guarantees, an assumption that the waiting move does not meet.
+    const std::vector<std::vector<choice>> states = {{{{0, "0", "00"}}, {{1, "1", "10"}}}, {{{0, "1", "01"}}}};
+    const game g = make_game(states, {{0}}, 1, 2);
+    const solve_options one_thread{.threads = 1};
+    const std::uint64_t need = g.memory_bytes() + solve_memory_bytes(g, one_thread);
+    CHECK_THROWS_AS(solve(g, {.threads = 1, .max_memory_bytes = need - 1}), limit_error);
+    CHECK(solve(g, {.threads = 1, .max_memory_bytes = need}).realizable);
+    // The ranks a strategy needs: two numbers per state and guarantee.
+    CHECK(solve_memory_bytes(g, one_thread) - solve_memory_bytes(g, {.threads = 1, .record_ranks = false}) ==
+          2 * 2 * 2 * sizeof(std::uint32_t));
+    // Goals solved at the same time each need their own sets; recording counter data solves one at a time.
+    const std::uint64_t two_threads = solve_memory_bytes(g, {.threads = 2});
+    if (tbb::info::default_concurrency() > 1) CHECK(two_threads > solve_memory_bytes(g, one_thread));
+    CHECK(solve_memory_bytes(g, {.threads = 2, .record_counter_data = true}) ==
+          solve_memory_bytes(g, {.threads = 1, .record_counter_data = true}));
 }
 
 TEST_CASE("early stopping keeps the verdict and says the region is partial", "[solve]") {

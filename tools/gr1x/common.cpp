@@ -41,7 +41,7 @@ void common_options::add_game_options(CLI::App& command) {
     command.add_option("--max-states", max_states, "stop with exit code 3 after this many states; 0 = no limit")
         ->default_val(0);
     command.add_option("--max-memory", max_memory_mib,
-                       "stop with exit code 3 when the game would need more MiB than this; 0 = 3/4 of the RAM")
+                       "stop with exit code 3 when the game, or the game and the solver's working memory, would need more MiB than this; 0 = 3/4 of the RAM")
         ->default_val(0);
 }
 
@@ -124,6 +124,7 @@ solve_result solve_game(const game& g, const common_options& o, solve_options op
     const auto start = std::chrono::steady_clock::now();
     progress_line line(!o.quiet);
     options.threads = o.threads;
+    options.max_memory_bytes = o.max_memory_mib << 20;
     options.progress = [&](const solve_progress& p) {
         line.show(fmt::format("solving: outer iteration {} done, {} of {} states still candidates", p.outer_iterations,
                               p.candidates, g.num_states()));
