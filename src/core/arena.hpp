@@ -7,7 +7,7 @@
 
 namespace gr1x::detail {
 
-/// The arena with `threads` slots; 0 = TBB's default concurrency (all cores).
+/// The arena with `threads` slots, at most TBB's default concurrency (all cores); 0 = that.
 tbb::task_arena& arena_for(unsigned threads);
 
 }  // namespace gr1x::detail

@@ -91,6 +91,12 @@ TEST_CASE("help describes the commands and options", "[cli]") {
         CHECK(check.out.find(option) != std::string::npos);
 }
 
+TEST_CASE("check --threads beyond the cores runs on the cores, without a warning", "[cli]") {
+    const auto r = run_process(gr1x_cli + " check --threads 4096 " + specs + "/slugs/ring40.structuredslugs");
+    CHECK(r.exit_code == 10);
+    CHECK(r.err.empty());
+}
+
 TEST_CASE("check --max-states stops with exit 3 and says how far it got", "[cli]") {
     auto r = run_process(gr1x_cli + " check --max-states 5 " + specs + "/slugs/ring40.structuredslugs");
     CHECK(r.exit_code == 3);
