@@ -119,8 +119,8 @@ solve_result solve(const game& g, const solve_options& options = {});
 
 /// About the most bytes solve(g, options) allocates beyond the game: the ranks and counter
 /// data it keeps (the counterstrategy's blocks excepted: they depend on the result), and for
-/// each system goal solved at the same time (as many as threads, one when recording counter
-/// data) its sets, traps and sweep scratch.
+/// each system goal solved at the same time (as many as the threads, the cores and the goals
+/// allow; one when recording counter data) its sets, traps and sweep scratch.
 std::uint64_t solve_memory_bytes(const game& g, const solve_options& options);
 
 /// Whether the initial condition holds with `winning` as the winning region.

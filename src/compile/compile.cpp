@@ -352,7 +352,7 @@ private:
 
     // The expanders' caches, the batches and the merge's scratch are not needed once every state
     // is expanded: freed before the goals' bit sets and the graph's arrays are allocated (and
-    // before the trim), they keep the peak down (gridworld_28: 17.2 -> 16.5 bytes per edge).
+    // before the trim), they keep the peak down (gridworld_28: 17.2 -> 16.6 bytes per edge).
     void drop_scratch() {
         experts_.clear();
         ring_ = {};
