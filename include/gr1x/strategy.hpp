@@ -53,12 +53,17 @@ struct counterstrategy {
 /// complete, realizable solution of `g` (compiled from `s`) with ranks; throws usage_error
 /// otherwise. Replies are chosen deterministically (the first best one in enumeration order),
 /// goals already met by a step are skipped, and nodes with equal behaviour are merged.
-strategy extract_strategy(const spec& s, const game& g, const solve_result& solved, init_mode mode);
+/// Throws limit_error once the machine would need more than `max_memory_bytes` beside the game
+/// and `solved` (0 = three quarters of the physical memory).
+strategy extract_strategy(const spec& s, const game& g, const solve_result& solved, init_mode mode,
+                          std::uint64_t max_memory_bytes = 0);
 
 /// The environment's counterstrategy: under `all` from every losing initial state, under
 /// `ae` from one allowed initial input all of whose initial states lose (all of them are
 /// initial nodes). `solved` must be a complete, unrealizable solution of `g` recorded with
-/// solve_options::record_counter_data; throws usage_error otherwise.
-counterstrategy extract_counterstrategy(const spec& s, const game& g, const solve_result& solved, init_mode mode);
+/// solve_options::record_counter_data; throws usage_error otherwise. The memory limit is as for
+/// extract_strategy.
+counterstrategy extract_counterstrategy(const spec& s, const game& g, const solve_result& solved, init_mode mode,
+                                        std::uint64_t max_memory_bytes = 0);
 
 }  // namespace gr1x

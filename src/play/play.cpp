@@ -46,9 +46,9 @@ play_game::play_game(gr1x::spec s, const play_options& options) : spec_(std::mov
                                           .record_counter_data = true,
                                           .max_memory_bytes = options.max_memory_bytes});
     if (solved.realizable)
-        strategy_ = extract_strategy(spec_, g, solved, init_);
+        strategy_ = extract_strategy(spec_, g, solved, init_, options.max_memory_bytes);
     else
-        counterstrategy_ = extract_counterstrategy(spec_, g, solved, init_);
+        counterstrategy_ = extract_counterstrategy(spec_, g, solved, init_, options.max_memory_bytes);
     if (realizable() && std::none_of(strategy_->nodes.begin(), strategy_->nodes.end(), [](const auto& n) { return n.initial; }))
         throw usage_error("there is nothing to play: no state satisfies the initial conditions");
 }

@@ -1,3 +1,4 @@
+#include "core/memory_limit.hpp"
 #include "strategy/full_valuations.hpp"
 
 #include <gr1x/error.hpp>
@@ -7,6 +8,7 @@
 #include <algorithm>
 #include <deque>
 #include <map>
+#include <string>
 #include <tuple>
 #include <unordered_map>
 
@@ -85,9 +87,52 @@ std::vector<Node> reduce(const std::vector<Node>& nodes) {
     return out;
 }
 
+// The memory a machine under construction may take: the limit less the game and its solution,
+// which live beside it. Each node is charged for its key in the numbering (kept twice: the map
+// and the discovery order), its values and its successors, and as much again for reduce()'s
+// copies; a limit_error says so once the charges pass the rest.
+class machine_budget {
+public:
+    machine_budget(const game& g, const solve_result& solved, std::uint64_t max_memory_bytes, const char* kind,
+                   std::size_t node_size, std::size_t key_size, std::uint32_t words, std::size_t variables)
+        : kind_(kind),
+          limit_(detail::memory_limit(max_memory_bytes)),
+          node_bytes_(2 * (node_size + 8 * variables + 16) + 2 * (key_size + 8 * std::uint64_t{words} + 16) + 48) {
+        std::uint64_t beside = g.memory_bytes() + (solved.winning.size() + solved.safe.size()) / 8;
+        for (const goal_ranks& r : solved.ranks) beside += (r.rank.size() + r.assumption.size()) * sizeof(std::uint32_t);
+        const counter_data& c = solved.counter;
+        beside += (c.removed_at.size() + c.deadlock_level.size() + c.levels.size()) * sizeof(std::uint32_t) +
+                  c.blocks.size() * sizeof(counter_data::block);
+        left_ = limit_ > beside ? limit_ - beside : 0;
+    }
+
+    void add_node() {
+        ++nodes_;
+        charge(node_bytes_);
+    }
+    void add_successors(std::size_t count) { charge(2 * count * sizeof(std::uint32_t)); }
+
+private:
+    void charge(std::uint64_t bytes) {
+        used_ += bytes;
+        if (used_ > left_)
+            throw limit_error(std::string("memory limit reached: the ") + kind_ + " would need more than " +
+                              std::to_string(left_ >> 20) + " MiB beside the game and its solution (limit " +
+                              std::to_string(limit_ >> 20) + " MiB); " + std::to_string(nodes_) + " nodes built");
+    }
+
+    const char* kind_;
+    std::uint64_t limit_;
+    std::uint64_t node_bytes_;
+    std::uint64_t left_ = 0;
+    std::uint64_t used_ = 0;
+    std::uint64_t nodes_ = 0;
+};
+
 }  // namespace
 
-strategy extract_strategy(const spec& s, const game& g, const solve_result& solved, init_mode mode) {
+strategy extract_strategy(const spec& s, const game& g, const solve_result& solved, init_mode mode,
+                          std::uint64_t max_memory_bytes) {
     const std::size_t k = g.goals(player::sys).size();
     if (!solved.complete || !solved.realizable || solved.ranks.size() != k)
         throw usage_error("extract_strategy needs a complete, realizable solution with ranks");
@@ -100,10 +145,15 @@ strategy extract_strategy(const spec& s, const game& g, const solve_result& solv
     out.variables = s.variables;
     out.init = mode;
     node_numbering<std::uint32_t> numbering;
+    machine_budget budget(g, solved, max_memory_bytes, "strategy", sizeof(strategy::node),
+                          sizeof(std::pair<packed, std::uint32_t>), w, s.variables.size());
     auto node_of = [&](const packed& state, std::uint32_t goal) {
         bool fresh = false;
         const std::uint32_t id = numbering.id(state, goal, fresh);
-        if (fresh) out.nodes.push_back({values_of(steps.layout(), state), false, goal, 0, {}});
+        if (fresh) {
+            budget.add_node();
+            out.nodes.push_back({values_of(steps.layout(), state), false, goal, 0, {}});
+        }
         return id;
     };
     for (const stepper::initial_group& group : steps.initial_groups()) {
@@ -150,6 +200,7 @@ strategy extract_strategy(const spec& s, const game& g, const solve_result& solv
                                : j;
             successors.push_back(node_of(packed(next.begin(), next.end()), goal));
         }
+        budget.add_successors(successors.size());
         out.nodes[n].successors = std::move(successors);
     }
     out.nodes_before_reduction = out.nodes.size();
@@ -157,7 +208,8 @@ strategy extract_strategy(const spec& s, const game& g, const solve_result& solv
     return out;
 }
 
-counterstrategy extract_counterstrategy(const spec& s, const game& g, const solve_result& solved, init_mode mode) {
+counterstrategy extract_counterstrategy(const spec& s, const game& g, const solve_result& solved, init_mode mode,
+                                        std::uint64_t max_memory_bytes) {
     const counter_data& data = solved.counter;
     if (solved.realizable || data.removed_at.size() != g.num_states())
         throw usage_error("extract_counterstrategy needs an unrealizable solution recorded with counter data");
@@ -172,10 +224,14 @@ counterstrategy extract_counterstrategy(const spec& s, const game& g, const solv
     out.variables = s.variables;
     out.init = mode;
     node_numbering<memory> numbering;
+    // The usual moves are charged with the nodes: one per inputs and memory, at most one per node.
+    machine_budget budget(g, solved, max_memory_bytes, "counterstrategy", sizeof(counterstrategy::node),
+                          2 * sizeof(std::pair<packed, memory>), w, s.variables.size());
     auto node_of = [&](const packed& state, memory mem) {
         bool fresh = false;
         const std::uint32_t id = numbering.id(state, mem, fresh);
         if (fresh) {
+            budget.add_node();
             const auto [goal, a, deadlock] = mem;
             out.nodes.push_back({values_of(steps.layout(), state), false, deadlock, goal,
                                  a == no_goal ? no_goal : data.assumptions[a], {}});
@@ -266,6 +322,7 @@ counterstrategy extract_counterstrategy(const spec& s, const game& g, const solv
             }
             successors.push_back(node_of(next_state, after));
         }
+        budget.add_successors(successors.size());
         out.nodes[n].successors = std::move(successors);
     }
     out.nodes_before_reduction = out.nodes.size();

@@ -93,6 +93,17 @@ TEST_CASE("synth of an unrealizable spec exits 20 and counter explains it", "[cl
     CHECK(contains(realizable.err, "gr1x synth"));
 }
 
+TEST_CASE("synth stops with exit 3 when the strategy would not fit --max-memory", "[cli][machines]") {
+    // A node per value of e, each with a successor per value: a million successors.
+    const std::string spec = write_temp("copy.structuredslugs",
+                                        "[INPUT]\ne:0...999\n[OUTPUT]\ny:0...999\n[ENV_INIT]\ne = 0\n[SYS_INIT]\ny = 0\n[SYS_TRANS]\ny' = e'\n");
+    const auto small = run_process(gr1x_cli + " synth --max-memory 4 " + spec + " -o /dev/null");
+    CHECK(small.exit_code == 3);
+    CHECK(contains(small.err, "memory limit reached: the strategy would need more than"));
+    CHECK(contains(small.err, "nodes built"));
+    CHECK(run_process(gr1x_cli + " synth --max-memory 256 " + spec + " -o /dev/null").exit_code == 10);
+}
+
 TEST_CASE("verify rejects broken files with exit 5, the reason and the node", "[cli][machines]") {
     const std::string good = "/tmp/gr1x_cli_test_good.json";
     REQUIRE(run_process(gr1x_cli + " synth --init all " + delivery + " -o " + good).exit_code == 10);

@@ -139,6 +139,26 @@ TEST_CASE("random specs: machines verify, broken machines do not", "[strategy][r
     CHECK(counter_rejections.missing_initial > 50);
 }
 
+TEST_CASE("machines stop with limit_error once they would not fit the memory limit", "[strategy]") {
+    // The system copies the environment's number, 1 000 values: the strategy has a node per
+    // value with a successor per value (a million successors) on a game of one state (the
+    // numbers are read by no formula). The environment avoids e = 1 forever, which the system's
+    // goal needs, whatever of its 1 000 replies the system picks: as large a counterstrategy.
+    const std::string copy = "[INPUT]\ne:0...999\n[OUTPUT]\ny:0...999\n[ENV_INIT]\ne = 0\n[SYS_INIT]\ny = 0\n[SYS_TRANS]\ny' = e'\n";
+    const spec realizable = parse_ok(copy, input_format::structuredslugs);
+    const solved win = solve_spec(realizable, init_mode::ae);
+    const solve_result ranked = solve(win.g, {.init = init_mode::ae});
+    CHECK_THROWS_AS(extract_strategy(realizable, win.g, ranked, init_mode::ae, 4 << 20), limit_error);
+    CHECK(extract_strategy(realizable, win.g, ranked, init_mode::ae, 64 << 20).nodes_before_reduction == 1000);
+
+    const std::string avoid = "[INPUT]\ne:0...999\n[OUTPUT]\ny:0...999\n[ENV_INIT]\ne = 0\n[SYS_INIT]\ny = 0\n[SYS_LIVENESS]\ne = 1\n";
+    const spec unrealizable = parse_ok(avoid, input_format::structuredslugs);
+    const solved lose = solve_spec(unrealizable, init_mode::ae);
+    REQUIRE_FALSE(lose.r.realizable);
+    CHECK_THROWS_AS(extract_counterstrategy(unrealizable, lose.g, lose.r, init_mode::ae, 4 << 20), limit_error);
+    CHECK(extract_counterstrategy(unrealizable, lose.g, lose.r, init_mode::ae, 64 << 20).nodes_before_reduction >= 1000);
+}
+
 TEST_CASE("machines read back from JSON are the machines written", "[strategy]") {
     const spec s = parse_ok("[INPUT]\nreq\n[OUTPUT]\ngrant\nn:0...2\n[SYS_TRANS]\ngrant' <-> req'\n[SYS_LIVENESS]\nreq -> grant\n",
                             input_format::structuredslugs);

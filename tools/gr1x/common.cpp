@@ -41,7 +41,7 @@ void common_options::add_game_options(CLI::App& command) {
     command.add_option("--max-states", max_states, "stop with exit code 3 after this many states; 0 = no limit")
         ->default_val(0);
     command.add_option("--max-memory", max_memory_mib,
-                       "stop with exit code 3 when the game, or the game and the solver's working memory, would need more MiB than this; 0 = 3/4 of the RAM")
+                       "stop with exit code 3 when the game, or the game and the solver's working memory (and for synth and counter the machine), would need more MiB than this; 0 = 3/4 of the RAM")
         ->default_val(0);
 }
 

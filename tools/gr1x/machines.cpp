@@ -55,10 +55,11 @@ int run_machine(const machine_options& o, bool want_strategy) {
             std::cerr << fmt::format("gr1x: {} with {} nodes ({} before merging nodes of equal behaviour)\n", kind,
                                      m.nodes.size(), m.nodes_before_reduction);
     };
+    const std::uint64_t limit = o.max_memory_mib << 20;
     if (want_strategy)
-        emit(extract_strategy(loaded.spec, g, r, mode), "strategy");
+        emit(extract_strategy(loaded.spec, g, r, mode, limit), "strategy");
     else
-        emit(extract_counterstrategy(loaded.spec, g, r, mode), "counterstrategy");
+        emit(extract_counterstrategy(loaded.spec, g, r, mode, limit), "counterstrategy");
     return verdict;
 }
 
