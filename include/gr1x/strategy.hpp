@@ -54,7 +54,7 @@ struct counterstrategy {
 /// otherwise. Replies are chosen deterministically (the first best one in enumeration order),
 /// goals already met by a step are skipped, and nodes with equal behaviour are merged.
 /// Throws limit_error once the machine would need more than `max_memory_bytes` beside the game
-/// and `solved` (0 = three quarters of the physical memory).
+/// and `solved` (0 = three quarters of the physical memory); writing it out needs more.
 strategy extract_strategy(const spec& s, const game& g, const solve_result& solved, init_mode mode,
                           std::uint64_t max_memory_bytes = 0);
 

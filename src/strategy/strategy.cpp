@@ -89,8 +89,9 @@ std::vector<Node> reduce(const std::vector<Node>& nodes) {
 
 // The memory a machine under construction may take: the limit less the game and its solution,
 // which live beside it. Each node is charged for its key in the numbering (kept twice: the map
-// and the discovery order), its values and its successors, and as much again for reduce()'s
-// copies; a limit_error says so once the charges pass the rest.
+// and the discovery order) and its values, twice for reduce()'s copies, and each successor
+// three times (the node's list, reduce()'s signature and its copy); a limit_error says so once
+// the charges pass the rest. Writing the machine out is not charged.
 class machine_budget {
 public:
     machine_budget(const game& g, const solve_result& solved, std::uint64_t max_memory_bytes, const char* kind,
@@ -110,7 +111,7 @@ public:
         ++nodes_;
         charge(node_bytes_);
     }
-    void add_successors(std::size_t count) { charge(2 * count * sizeof(std::uint32_t)); }
+    void add_successors(std::size_t count) { charge(3 * count * sizeof(std::uint32_t)); }
 
 private:
     void charge(std::uint64_t bytes) {
