@@ -17,15 +17,21 @@ namespace {
 using detail::scratch_pool;
 using detail::sweep_stats;
 
+// The environment goals that matter: an assumption that every step satisfies adds nothing to
+// the disjunction over assumptions (its greatest fixpoint is contained in every other one).
+std::vector<std::uint32_t> assumptions_that_matter(const game& g) {
+    std::vector<std::uint32_t> out;
+    const auto& env_goals = g.goals(player::env);
+    for (std::uint32_t i = 0; i < env_goals.size(); ++i)
+        if (env_goals[i].count() != env_goals[i].size()) out.push_back(i);
+    return out;
+}
+
 class gr1_solver {
 public:
     gr1_solver(const game& g, const solve_options& o)
-        : g_(g), options_(o), pool_(g) {
-        // An assumption that every step satisfies adds nothing to the disjunction over
-        // assumptions (its greatest fixpoint is contained in every other one).
+        : g_(g), options_(o), pool_(g), assumptions_(assumptions_that_matter(g)) {
         const auto& env_goals = g.goals(player::env);
-        for (std::uint32_t i = 0; i < env_goals.size(); ++i)
-            if (env_goals[i].count() != env_goals[i].size()) assumptions_.push_back(i);
         assumptions_by_target_.resize(assumptions_.size());
         tbb::parallel_for(std::size_t{0}, assumptions_.size(), [&](std::size_t a) {
             assumptions_by_target_[a] = detail::by_target(g, env_goals[assumptions_[a]]);
@@ -207,9 +213,7 @@ std::uint64_t count_winning_initial(const game& g, const bit_set& winning) {
 std::uint64_t solve_memory_bytes(const game& g, const solve_options& options) {
     const std::uint64_t states = g.num_states(), choices = g.num_choices();
     const std::uint64_t goals = g.goals(player::sys).size();
-    const auto& env_goals = g.goals(player::env);
-    const std::uint64_t assumptions = static_cast<std::uint64_t>(
-        std::count_if(env_goals.begin(), env_goals.end(), [](const bit_set& e) { return e.count() != e.size(); }));
+    const std::uint64_t assumptions = assumptions_that_matter(g).size();
     const std::uint64_t counter = detail::counter_bytes(g);
     const std::uint64_t state_set = states / 8 + 8, choice_set = choices / 8 + 8;
     // A sweep's counters, and its frontier and next frontier of states.
