@@ -15,14 +15,14 @@ namespace gr1x::detail {
 
 class words_by_ids {
 public:
-    /// The words stored for `key`, or nullptr.
+    /// The words stored for `key`, or nullptr; the pointer (not the span) is valid until the next insert.
     const std::span<const std::uint64_t>* find(std::span<const std::uint32_t> key) const {
         if (slots_.empty()) return nullptr;
         const std::uint64_t h = hash(key);
         const std::size_t mask = slots_.size() - 1;
         for (std::size_t i = h & mask;; i = (i + 1) & mask) {
-            const entry& e = slots_[i];
-            if (e.key_length == empty) return nullptr;
+            if (slots_[i] == empty) return nullptr;
+            const entry& e = entries_[slots_[i]];
             if (e.hash == h && std::equal(key.begin(), key.end(), keys_.begin() + e.key_at, keys_.begin() + e.key_at + e.key_length))
                 return &e.value;
         }
@@ -30,17 +30,13 @@ public:
 
     /// Stores a copy of `value` for `key` (which must be absent) and returns where it lies.
     std::span<const std::uint64_t> insert(std::span<const std::uint32_t> key, std::span<const std::uint64_t> value) {
-        if (2 * (count_ + 1) > slots_.size()) grow();
+        if (2 * (entries_.size() + 1) > slots_.size()) grow();
         const std::uint64_t h = hash(key);
-        entry& e = slots_[free_slot(h)];
-        e.hash = h;
-        e.key_at = keys_.size();
-        e.key_length = static_cast<std::uint32_t>(key.size());
+        slots_[free_slot(h)] = static_cast<std::uint32_t>(entries_.size());
+        entries_.push_back({h, keys_.size(), static_cast<std::uint32_t>(key.size()), store(value)});
         keys_.insert(keys_.end(), key.begin(), key.end());
-        e.value = store(value);
-        ++count_;
         words_ += value.size();
-        return e.value;
+        return entries_.back().value;
     }
 
     /// Words held in values (what the enumerator bounds).
@@ -48,11 +44,11 @@ public:
 
     /// Forgets every entry, keeping the memory for reuse.
     void clear() {
-        std::fill(slots_.begin(), slots_.end(), entry{});
+        std::fill(slots_.begin(), slots_.end(), empty);
+        entries_.clear();
         keys_.clear();
         pool_used_ = 0;
         pool_at_ = 0;
-        count_ = 0;
         words_ = 0;
     }
 
@@ -61,9 +57,9 @@ private:
     static constexpr std::size_t block_words = std::size_t{1} << 16;
 
     struct entry {
-        std::uint64_t hash = 0;
-        std::size_t key_at = 0;
-        std::uint32_t key_length = empty;
+        std::uint64_t hash;
+        std::size_t key_at;
+        std::uint32_t key_length;
         std::span<const std::uint64_t> value;
     };
 
@@ -95,24 +91,24 @@ private:
     std::size_t free_slot(std::uint64_t h) const {
         const std::size_t mask = slots_.size() - 1;
         std::size_t i = h & mask;
-        while (slots_[i].key_length != empty) i = (i + 1) & mask;
+        while (slots_[i] != empty) i = (i + 1) & mask;
         return i;
     }
 
     void grow() {
-        std::vector<entry> old(std::max<std::size_t>(64, 2 * slots_.size()));
-        old.swap(slots_);
-        for (const entry& e : old)
-            if (e.key_length != empty) slots_[free_slot(e.hash)] = e;
+        slots_.assign(std::max<std::size_t>(64, 2 * slots_.size()), empty);
+        for (std::size_t k = 0; k < entries_.size(); ++k) slots_[free_slot(entries_[k].hash)] = static_cast<std::uint32_t>(k);
     }
 
-    std::vector<entry> slots_;
+    // The index holds entry numbers only: the whole page-touching cost of a small memo is its
+    // index (4 bytes a slot at half load, where whole entries in the slots took 40).
+    std::vector<std::uint32_t> slots_;
+    std::vector<entry> entries_;
     std::vector<std::uint32_t> keys_;
     std::vector<std::unique_ptr<std::uint64_t[]>> blocks_;
     std::vector<std::size_t> block_size_;  // parallel to blocks_
     std::size_t pool_used_ = 0;            // blocks in use; the last one is filled up to pool_at_
     std::size_t pool_at_ = 0;
-    std::size_t count_ = 0;
     std::size_t words_ = 0;
 };
 
