@@ -2,6 +2,8 @@
 // A growable array kept in fixed-size chunks: growing it never copies what is stored, so the
 // builder's largest array never needs twice its size while it grows.
 
+#include "core/populate.hpp"
+
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -30,7 +32,7 @@ public:
     /// Appends everything to `out` (reserving `extra` more elements beyond) and empties this,
     /// freeing each chunk as soon as it is copied.
     void move_into(std::vector<T>& out, std::size_t extra = 0) {
-        out.reserve(out.size() + size_ + extra);
+        reserve_mapped(out, out.size() + size_ + extra);
         for (std::size_t k = 0; k < chunks_.size(); ++k) {
             const std::size_t n = std::min(chunk, size_ - k * chunk);
             out.insert(out.end(), chunks_[k].get(), chunks_[k].get() + n);

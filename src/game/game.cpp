@@ -1,6 +1,8 @@
 #include <gr1x/error.hpp>
 #include <gr1x/game.hpp>
 
+#include "core/populate.hpp"
+
 #include <bit>
 #include <utility>
 
@@ -69,6 +71,7 @@ game::game(game_parts&& p) : layout_(std::move(p.layout)) {
 void game::build_graph(game_parts& p) {
     const std::uint32_t nodes = num_nodes();
     auto& f = graph_.m_forward;
+    detail::reserve_mapped(f.m_rowstart, std::size_t{nodes} + 1);
     f.m_rowstart.resize(std::size_t{nodes} + 1);
     for (std::uint32_t s = 0; s <= num_states_; ++s) f.m_rowstart[s] = p.choice_begin[s];
     for (std::uint32_t c = 1; c <= num_choices_; ++c) f.m_rowstart[num_states_ + c] = num_choices_ + p.reply_begin[c];
@@ -77,9 +80,10 @@ void game::build_graph(game_parts& p) {
     const std::size_t columns = std::size_t{num_choices_} + num_replies_;
     if (p.reply_target.capacity() >= columns) {
         f.m_column = std::move(p.reply_target);
+        detail::reserve_mapped(f.m_column, columns);
         f.m_column.insert(f.m_column.begin(), num_choices_, 0);
     } else {
-        f.m_column.reserve(columns);
+        detail::reserve_mapped(f.m_column, columns);
         f.m_column.resize(num_choices_);
         f.m_column.insert(f.m_column.end(), p.reply_target.begin(), p.reply_target.end());
         std::vector<node_id>().swap(p.reply_target);
@@ -93,11 +97,14 @@ void game::build_graph(game_parts& p) {
     // Counting sort by target, in forward order; m_rowstart[t] serves as t's write cursor and is
     // shifted back afterwards, so no cursor array is needed.
     auto& b = graph_.m_backward;
+    detail::reserve_mapped(b.m_rowstart, std::size_t{nodes} + 1);
     b.m_rowstart.assign(std::size_t{nodes} + 1, 0);
     for (node_id t : f.m_column) ++b.m_rowstart[t];
     std::uint32_t sum = 0;
     for (std::uint32_t n = 0; n <= nodes; ++n) sum = std::exchange(b.m_rowstart[n], sum) + sum;
+    detail::reserve_mapped(b.m_column, f.m_column.size());
     b.m_column.resize(f.m_column.size());
+    detail::reserve_mapped(b.m_edge_properties, f.m_column.size());
     b.m_edge_properties.resize(f.m_column.size());
     for (node_id source = 0; source < nodes; ++source)
         for (std::uint32_t e = f.m_rowstart[source]; e < f.m_rowstart[source + 1]; ++e) {
