@@ -227,6 +227,9 @@ bit_set goal_attractor_with(const game& g, const bit_set& z, const bit_set& goal
     sweep_levels(g, scratch, stats, [&](auto policy, node_id t, std::uint32_t level, std::vector<node_id>& out) {
         using P = decltype(policy);
         for (node_id c : g.predecessors(t)) {
+            // Most replies lead into a choice already counted; skip them before the owner's
+            // lookup, which reads at random.
+            if (P::contains(good_choice, c - first_choice)) continue;
             const node_id s = g.owner(c);
             if (!z.contains(s) || P::contains(reached, s) || !P::claim(good_choice, c - first_choice)) continue;
             if (P::decrement_to_zero(counter[s]) && P::claim(reached, s)) {
