@@ -394,9 +394,10 @@ void assumption_trap::derive(const bit_set& candidates, const bit_set& good_choi
             }
         });
     next_level_ = base + levels + 1;
-    // The scratch goes back to the pool with every counter 0.
+    // The scratch goes back to the pool with every counter 0 (a state's choices are consecutive).
     for_each_in_parallel(candidates, scratch, stats, [&](node_id s, std::vector<node_id>&) {
-        for (node_id c : g_.choices(s)) counter[c - first_choice] = 0;
+        const auto choices = g_.choices(s);
+        if (!choices.empty()) std::fill_n(counter + (choices.front() - first_choice), choices.size(), Counter{0});
         return std::uint64_t{0};
     });
 }
