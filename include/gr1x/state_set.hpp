@@ -25,6 +25,19 @@ public:
     void insert(std::size_t i) { words_[i >> 6] |= std::uint64_t{1} << (i & 63); }
     void erase(std::size_t i) { words_[i >> 6] &= ~(std::uint64_t{1} << (i & 63)); }
     void assign(std::size_t i, bool value) { value ? insert(i) : erase(i); }
+    /// Inserts first, first + 1, ..., last - 1.
+    void insert_range(std::size_t first, std::size_t last) {
+        if (first >= last) return;
+        const std::size_t a = first >> 6, b = (last - 1) >> 6;
+        const std::uint64_t head = ~std::uint64_t{0} << (first & 63), tail = ~std::uint64_t{0} >> (63 - ((last - 1) & 63));
+        if (a == b) {
+            words_[a] |= head & tail;
+            return;
+        }
+        words_[a] |= head;
+        for (std::size_t k = a + 1; k < b; ++k) words_[k] = ~std::uint64_t{0};
+        words_[b] |= tail;
+    }
 
     std::size_t count() const {
         std::size_t n = 0;

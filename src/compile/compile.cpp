@@ -338,8 +338,12 @@ private:
                 for (node_id s = 0; s < states; ++s) {
                     const std::uint32_t first = parts_.reply_begin[parts_.choice_begin[s]];
                     const std::uint32_t last = parts_.reply_begin[parts_.choice_begin[s + 1]];
+                    if (!target) {
+                        if (holds.contains(s)) edges.insert_range(first, last);  // a state's replies are consecutive
+                        continue;
+                    }
                     for (std::uint32_t r = first; r < last; ++r)
-                        if (holds.contains(target ? reply_targets_[r] : s)) edges.insert(r);
+                        if (holds.contains(reply_targets_[r])) edges.insert(r);
                 }
                 out.push_back(std::move(edges));
             }
