@@ -206,12 +206,8 @@ bit_set goal_attractor_with(const game& g, const bit_set& z, const bit_set& goal
     z.for_each([&](std::size_t s) {
         std::uint32_t pending = 0;
         for (node_id c : g.choices(static_cast<node_id>(s))) {
-            const auto targets = g.replies(c);
-            visits += targets.size();
-            bool good = false;
-            for (std::uint32_t k = 0; k < targets.size() && !good; ++k)
-                good = goal.contains(g.reply_edge(c, k)) && z.contains(targets[k]);
-            if (good)
+            visits += g.replies(c).size();
+            if (meets_goal_in(g, c, goal, z))
                 good_choice.insert(c - first_choice);
             else
                 ++pending;

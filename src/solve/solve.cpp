@@ -113,13 +113,8 @@ private:
         std::uint64_t visits = 0;
         z.for_each([&](std::size_t s) {
             for (node_id c : g_.choices(static_cast<node_id>(s))) {
-                const auto targets = g_.replies(c);
-                visits += targets.size();
-                for (std::uint32_t k = 0; k < targets.size(); ++k)
-                    if (goal.contains(g_.reply_edge(c, k)) && z.contains(targets[k])) {
-                        good_choice.insert(c - first_choice);
-                        break;
-                    }
+                visits += g_.replies(c).size();
+                if (detail::meets_goal_in(g_, c, goal, z)) good_choice.insert(c - first_choice);
             }
         });
         std::vector<detail::assumption_trap> traps;
