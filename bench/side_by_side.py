@@ -22,6 +22,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -44,18 +45,28 @@ def run_measured(argv, timeout):
         child = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=out_file, stderr=err_file)
     except OSError as e:
         return 127, "", f"{argv[0]}: {e.strerror}", time.monotonic() - start, 0
-    deadline = start + timeout
-    while True:
-        done, status, usage = os.wait4(child.pid, os.WNOHANG)
-        if done:
-            break
-        if time.monotonic() > deadline:
-            os.kill(child.pid, signal.SIGKILL)
-            _, status, usage = os.wait4(child.pid, 0)
-            status = None
-            break
-        time.sleep(0.0002)
+    # A blocking wait4, with a timer thread for the timeout: polling with short sleeps kept this
+    # interpreter waking thousands of times a second on a core that gr1x's second thread wanted.
+    # The timer signals through a pidfd, which cannot reach another process once the child is reaped.
+    killed = threading.Event()
+    pidfd = os.pidfd_open(child.pid)
+
+    def kill():
+        killed.set()
+        try:
+            signal.pidfd_send_signal(pidfd, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+
+    timer = threading.Timer(timeout, kill)
+    timer.start()
+    _, status, usage = os.wait4(child.pid, 0)
     seconds = time.monotonic() - start
+    timer.cancel()
+    timer.join()
+    os.close(pidfd)
+    if killed.is_set() and os.WIFSIGNALED(status) and os.WTERMSIG(status) == signal.SIGKILL:
+        status = None
     child.returncode = 0  # reaped above: Popen must not wait for it again
     out_file.seek(0)
     err_file.seek(0)
