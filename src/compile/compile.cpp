@@ -5,6 +5,7 @@
 #include "compile/state_table.hpp"
 #include "core/arena.hpp"
 #include "core/memory_limit.hpp"
+#include "core/release.hpp"
 
 #include <gr1x/compile.hpp>
 #include <gr1x/error.hpp>
@@ -359,12 +360,12 @@ private:
     // before the trim), they keep the peak down (gridworld_28: 17.2 -> 16.6 bytes per edge).
     void drop_scratch() {
         experts_.clear();
-        ring_ = {};
-        frontier_ = {};
-        last_serial_ = {};
-        sorted_ = {};
-        other_ = {};
-        choice_by_hash_ = {};
+        detail::release(ring_);
+        detail::release(frontier_);
+        detail::release(last_serial_);
+        detail::release(sorted_);
+        detail::release(other_);
+        detail::release(choice_by_hash_);
     }
 
     // The goal evaluated on every state, read as the current (offset 0) or next (offset n) values.

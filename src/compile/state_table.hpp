@@ -2,6 +2,8 @@
 // Packed states with dense ids in discovery order, and an open-addressing index over them.
 // Single writer: only the builder's merge step touches it.
 
+#include "core/release.hpp"
+
 #include <cstdint>
 #include <cstring>
 #include <span>
@@ -72,7 +74,7 @@ public:
 
     /// Hands the packed states over and drops the index.
     std::vector<std::uint64_t> release_states() {
-        slots_ = {};
+        release(slots_);
         return std::move(states_);
     }
 

@@ -2,6 +2,7 @@
 #include <gr1x/game.hpp>
 
 #include "core/populate.hpp"
+#include "core/release.hpp"
 
 #include <bit>
 #include <utility>
@@ -86,13 +87,13 @@ void game::build_graph(game_parts& p) {
         detail::reserve_mapped(f.m_column, columns);
         f.m_column.resize(num_choices_);
         f.m_column.insert(f.m_column.end(), p.reply_target.begin(), p.reply_target.end());
-        std::vector<node_id>().swap(p.reply_target);
+        detail::release(p.reply_target);
     }
     for (std::uint32_t c = 0; c < num_choices_; ++c) f.m_column[c] = num_states_ + c;
 
     // The builder's offset tables are not needed any more: free them before the backward arrays.
-    std::vector<std::uint32_t>().swap(p.choice_begin);
-    std::vector<std::uint32_t>().swap(p.reply_begin);
+    detail::release(p.choice_begin);
+    detail::release(p.reply_begin);
 
     // Counting sort by target, in forward order; m_rowstart[t] serves as t's write cursor and is
     // shifted back afterwards, so no cursor array is needed.

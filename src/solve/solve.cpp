@@ -1,5 +1,6 @@
 #include "core/arena.hpp"
 #include "core/memory_limit.hpp"
+#include "core/release.hpp"
 #include "solve/attractor.hpp"
 
 #include <gr1x/error.hpp>
@@ -86,7 +87,7 @@ public:
         r.complete = !(lost && options_.stop_early);
         r.realizable = !lost;
         r.winning = std::move(z);
-        if (!r.complete || !r.realizable || !options_.record_ranks) r.ranks.clear();
+        if (!r.complete || !r.realizable || !options_.record_ranks) detail::release(r.ranks);
         if (r.realizable) r.counter = {};
         std::sort(counter.blocks.begin(), counter.blocks.end());
         r.edge_visits = stats_.edge_visits.load();
