@@ -336,8 +336,10 @@ void section_solver::search(workspace& ws, std::span<interval> slots, const std:
     slots[vars[0]] = domain[0];
 }
 
-// Splits `ids` into groups of residuals that (transitively) share a slot, in the order of
-// their first member.
+// Splits `ids` into groups of residuals that (transitively) share a slot, ordered by the
+// smallest slot each reads. Not by residual ids: a workspace numbers residuals in the order it
+// meets them, which differs between threads, and the groups' order is the order of the product
+// of their solutions, so of the moves and replies, and so of the game's numbering.
 void section_solver::group(workspace& ws, const std::vector<std::uint32_t>& ids,
                            std::vector<std::vector<std::uint32_t>>& groups) const {
     std::vector<std::uint32_t> parent(ids.size());
@@ -350,19 +352,25 @@ void section_solver::group(workspace& ws, const std::vector<std::uint32_t>& ids,
             else
                 parent[find(parent, r)] = find(parent, static_cast<std::uint32_t>(holder));
         }
-    std::size_t count = 0;
+    // (smallest slot, root) per group; supports are sorted, so a residual's smallest slot is its first.
+    std::vector<std::pair<slot_id, std::uint32_t>> order;
     std::vector<std::int32_t> group_of(ids.size(), -1);
     for (std::uint32_t r = 0; r < ids.size(); ++r) {
         for (slot_id s : ws.residuals[ids[r]].support) ws.slot_holder[s] = -1;
         const std::uint32_t root = find(parent, r);
+        const slot_id first = ws.residuals[ids[r]].support.front();
         if (group_of[root] < 0) {
-            group_of[root] = static_cast<std::int32_t>(count++);
-            if (groups.size() < count) groups.emplace_back();
-            groups[count - 1].clear();
+            group_of[root] = static_cast<std::int32_t>(order.size());
+            order.emplace_back(first, root);
         }
-        groups[static_cast<std::size_t>(group_of[root])].push_back(ids[r]);
+        slot_id& smallest = order[static_cast<std::size_t>(group_of[root])].first;
+        smallest = std::min(smallest, first);
     }
-    groups.resize(count);
+    std::sort(order.begin(), order.end());
+    for (std::size_t k = 0; k < order.size(); ++k) group_of[order[k].second] = static_cast<std::int32_t>(k);
+    groups.resize(order.size());
+    for (auto& members : groups) members.clear();
+    for (std::uint32_t r = 0; r < ids.size(); ++r) groups[static_cast<std::size_t>(group_of[find(parent, r)])].push_back(ids[r]);
 }
 
 // The parts whose product is the solution set of `ids` over the slots `in_play`: the
@@ -417,12 +425,17 @@ std::span<const std::uint64_t> section_solver::solutions_of(workspace& ws, std::
     // Branch on the slot the largest residual loads first: programs compute in dependency
     // order, so this follows the formula's own order (for an adder, the innermost sum first,
     // after which specialized residuals of equal partial sums coincide).
-    const program& largest = ws.residuals[*std::max_element(ids.begin(), ids.end(), [&](std::uint32_t a, std::uint32_t b) {
-        return ws.residuals[a].code.size() < ws.residuals[b].code.size();
-    })];
-    const slot_id v = std::find_if(largest.code.begin(), largest.code.end(), [](const instruction& in) {
-                          return in.op == opcode::load;
-                      })->a;
+    // Among residuals of equal size the smallest such slot wins, so that the choice does not
+    // depend on residual ids (see group()).
+    auto first_load = [&](std::uint32_t r) {
+        const std::vector<instruction>& code = ws.residuals[r].code;
+        return std::find_if(code.begin(), code.end(), [](const instruction& in) { return in.op == opcode::load; })->a;
+    };
+    const std::uint32_t largest = *std::max_element(ids.begin(), ids.end(), [&](std::uint32_t a, std::uint32_t b) {
+        const std::size_t size_a = ws.residuals[a].code.size(), size_b = ws.residuals[b].code.size();
+        return size_a != size_b ? size_a < size_b : first_load(a) > first_load(b);
+    });
+    const slot_id v = first_load(largest);
     std::vector<std::uint32_t> touching, rest;
     for (std::uint32_t r : ids) (reads(r, v) ? touching : rest).push_back(r);
     std::vector<slot_id> others;

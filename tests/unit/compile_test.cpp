@@ -1,3 +1,4 @@
+#include "compile/compiled_spec.hpp"
 #include "support/game_helpers.hpp"
 
 #include <gr1x/compile.hpp>
@@ -202,6 +203,41 @@ TEST_CASE("the game does not depend on the number of threads", "[compile]") {
         REQUIRE(std::equal(sa.begin(), sa.end(), sb.begin(), sb.end()));
     }
     for (node_id n = 0; n < a.num_states(); ++n) CHECK(values_of(a, n) == values_of(b, n));
+}
+
+TEST_CASE("a state's moves come in the same order whatever its thread met before", "[compile]") {
+    // Two inputs that move independently: their residuals form two groups, and the order of the
+    // groups is the order of the moves. Each builder thread numbers residuals as it meets them;
+    // the order must not follow those numbers (it did, and games built on 1 and 2 threads
+    // numbered their states differently).
+    const spec s = gr1x::test::parse_ok(R"([INPUT]
+a:0...3
+b:0...3
+[OUTPUT]
+go
+[ENV_TRANS]
+a' <= a + 1 & a <= a' + 1
+b' <= b + 1 & b <= b' + 1
+)",
+                                        input_format::structuredslugs);
+    const detail::compiled_spec c(s, false);
+    auto moves_of = [&](detail::section_solver::workspace& ws, std::int64_t a, std::int64_t b) {
+        std::vector<std::uint64_t> state(c.layout.words, 0), moves;
+        c.layout.store(state, 0, a);
+        c.layout.store(state, 1, b);
+        std::vector<detail::interval> slots = c.domains;
+        c.load(slots, state, 0, c.inputs);
+        c.load(slots, state, 0, c.outputs);
+        c.env_trans->prepare(ws, slots);
+        c.env_trans->solve(ws, slots, moves);
+        return moves;
+    };
+    const auto fresh = c.env_trans->make_workspace();
+    const auto used = c.env_trans->make_workspace();
+    moves_of(*used, 0, 2);  // meets b's residual for b = 2 before a's for a = 2
+    const std::vector<std::uint64_t> expected = moves_of(*fresh, 2, 2);
+    CHECK(expected.size() == 9 * c.layout.words);
+    CHECK(moves_of(*used, 2, 2) == expected);
 }
 
 TEST_CASE("variables whose current value no formula reads are left out of the states", "[compile]") {
