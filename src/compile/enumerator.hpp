@@ -115,6 +115,10 @@ public:
     /// their whole domain. Call it whenever any known slot other than a late one changes.
     void prepare(workspace& ws, std::span<const interval> slots) const;
 
+    /// Whether solve() reads the late slots after this prepare(); when not, every solve() until
+    /// the next prepare() gives the same solutions.
+    bool reads_late_slots(const workspace& ws) const { return !ws.late_partial.empty(); }
+
     /// Appends each solution to `out` as a packed partial state (layout.words words holding
     /// only the free variables). `slots` must hold single values for every slot a conjunct
     /// reads apart from the free ones, and the full domain for the free slots; it is left so.
