@@ -73,13 +73,17 @@ public:
             c_.env_trans->prepare(*env_ws_, slots_);
             c_.env_trans->solve(*env_ws_, slots_, moves_);
             c_.sys_trans->prepare(*sys_ws_, slots_);
-            // When no SYS_TRANS conjunct reads the next inputs, all moves get the same replies.
+            // When no SYS_TRANS conjunct reads the next inputs, all moves get the same replies,
+            // and without step goals nothing reads a move's values.
             const bool replies_per_move = c_.sys_trans->reads_late_slots(*sys_ws_);
+            const bool load_moves = replies_per_move || !c_.step_goal_programs.empty();
             e.choice_counts.push_back(static_cast<std::uint32_t>(moves_.size() / w));
             for (std::size_t m = 0; m < moves_.size(); m += w) {
                 const std::span<const std::uint64_t> x(moves_.data() + m, w);
-                c_.load(slots_, x, c_.n, c_.inputs);
-                specialize_step_goals(choice_goals_, state_goals_);
+                if (load_moves) {
+                    c_.load(slots_, x, c_.n, c_.inputs);
+                    specialize_step_goals(choice_goals_, state_goals_);
+                }
                 if (replies_per_move || m == 0) {
                     replies_.clear();
                     c_.sys_trans->solve(*sys_ws_, slots_, replies_);
@@ -91,7 +95,7 @@ public:
                     e.target_hashes.push_back(detail::hash_state(std::span(e.targets).subspan(at, w)));
                     if (!choice_goals_.empty()) record_step_goals(e, std::span(replies_.data() + r, w));
                 }
-                c_.forget(slots_, c_.n, c_.inputs);
+                if (load_moves) c_.forget(slots_, c_.n, c_.inputs);
             }
         }
     }
