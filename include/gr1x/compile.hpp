@@ -26,7 +26,8 @@ struct compile_options {
     /// Stop with limit_error once the game under construction needs more bytes than this;
     /// 0 = three quarters of the physical memory.
     std::uint64_t max_memory_bytes = 0;
-    /// Worker threads; 0 = all cores.
+    /// Worker threads; 0 = all cores. The game, its node and edge numbering included, is the same
+    /// for every number of threads.
     unsigned threads = 0;
     /// Leave out of the states the variables whose current value no formula reads (see
     /// state_layout::stored), and merge the replies and moves that become equal. The verdict
