@@ -12,4 +12,4 @@ for r in 6 12 24; do "$gr1x" generate patrol --rooms "$r" -o "$dir/patrol_$r.str
 "$gr1x" generate patrol --rooms 16 --sensors 4 --actions 3 -o "$dir/patrol_48.structuredslugs"
 "$gr1x" generate patrol --rooms 32 --sensors 6 --actions 4 -o "$dir/patrol_96.structuredslugs"
 for c in 3 4 5 6 7; do "$gr1x" generate arbiter --clients "$c" -o "$dir/arbiter_$c.structuredslugs"; done
-for f in 4 6 8 10; do "$gr1x" generate lift --floors "$f" -o "$dir/lift_$f.structuredslugs"; done
+for f in 4 6 8 10 11 12; do "$gr1x" generate lift --floors "$f" -o "$dir/lift_$f.structuredslugs"; done
