@@ -31,6 +31,10 @@ using node_id = std::uint32_t;
 /// Index of a reply edge (choice -> state), counted from 0.
 using reply_id = std::uint32_t;
 
+/// compile and solve handle games with fewer edges than this on the calling thread alone,
+/// without starting TBB: its start costs a process about 3.5 ms, more than such a game takes.
+inline constexpr std::uint64_t small_game_edges = std::uint64_t{1} << 15;
+
 /// How variable values are packed into the words of a state.
 struct state_layout {
     struct field {

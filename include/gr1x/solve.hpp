@@ -36,6 +36,9 @@ struct solve_progress {
 struct solve_options {
     init_mode init = init_mode::ae;
     unsigned threads = 0;  ///< 0 = all cores
+    /// A game with fewer edges than this is solved on the calling thread alone, without TBB (as
+    /// every game is on one thread); 0 = use TBB whatever the size.
+    std::uint64_t serial_below_edges = small_game_edges;
     /// Stop as soon as the initial condition is lost (Z only shrinks, so the verdict is
     /// then known); the winning region is left as an over-approximation.
     bool stop_early = true;

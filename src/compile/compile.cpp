@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -136,13 +137,13 @@ void release_freed_memory() {
 class builder {
 public:
     builder(const spec& s, const compile_options& o)
-        : c_(s, o.drop_unread_variables), options_(o), table_(c_.layout.words), experts_([this] { return expander(c_); }) {
+        : c_(s, o.drop_unread_variables), options_(o), table_(c_.layout.words), serial_expert_(std::in_place, c_) {
         memory_limit_ = detail::memory_limit(o.max_memory_bytes);
         parts_.layout = c_.layout;
         parts_.choice_begin = {0};
         parts_.reply_begin = {0};
         step_bits_.resize(c_.step_goal_programs.size());
-        ring_.resize(2 * static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()));
+        ring_.resize(1);
     }
 
     game build() {
@@ -190,7 +191,7 @@ private:
         if (options_.max_states != 0 && table_.size() > options_.max_states)
             throw limit_error("state limit reached: more than " + std::to_string(options_.max_states) +
                               " states (--max-states); " + std::to_string(expanded_) + " states expanded, " +
-                              std::to_string(reply_targets_.size() + parts_.reply_begin.size() - 1) + " edges built");
+                              std::to_string(edges_built()) + " edges built");
         return id;
     }
 
@@ -204,11 +205,26 @@ private:
             e.packed = std::span<const std::uint64_t>(frontier_).subspan(std::size_t{first - begin} * w, std::size_t{count} * w);
             return &e;
         };
-        if (end - begin <= batch_states) {  // thin levels: a pipeline would cost more than it saves
-            experts_.local().expand(*batch(ring_[0], begin, end - begin));
-            merge(ring_[0]);
+        // Thin levels, where a pipeline would cost more than it saves, and small games, where
+        // starting TBB would (see small_game_edges), are expanded here. The level's edges are
+        // guessed from the states expanded so far.
+        const std::uint64_t per_state = edges_built() / std::max<std::uint64_t>(1, expanded_);
+        const std::uint64_t guess = edges_built() + std::uint64_t{end - begin} * std::max<std::uint64_t>(1, per_state);
+        if (options_.threads == 1 || end - begin <= batch_states || guess < options_.serial_below_edges) {
+            for (std::uint32_t first = begin; first < end; first += batch_states) {
+                serial_expert_->expand(*batch(ring_[0], first, std::min(batch_states, end - first)));
+                merge(ring_[0]);
+            }
             return;
         }
+        parallel_ = true;
+        detail::arena_for(options_.threads).execute([&] { expand_in_pipeline(begin, end, batch); });
+    }
+
+    template <class Batch>
+    void expand_in_pipeline(std::uint32_t begin, std::uint32_t end, Batch& batch) {
+        if (!experts_) experts_.emplace([this] { return expander(c_); });
+        ring_.resize(std::max(ring_.size(), 2 * static_cast<std::size_t>(tbb::this_task_arena::max_concurrency())));
         // At most ring_.size() batches are in flight and they finish in order, so batch k can
         // reuse the buffers of batch k - ring_.size().
         std::uint32_t next = begin;
@@ -228,7 +244,7 @@ private:
                                                }) &
                 tbb::make_filter<expansion*, expansion*>(tbb::filter_mode::parallel,
                                                          [&](expansion* e) {
-                                                             experts_.local().expand(*e);
+                                                             experts_->local().expand(*e);
                                                              return e;
                                                          }) &
                 tbb::make_filter<expansion*, void>(tbb::filter_mode::serial_in_order, [&](expansion* e) { merge(*e); }));
@@ -292,6 +308,8 @@ private:
         return other_ == sorted_;
     }
 
+    std::uint64_t edges_built() const { return reply_targets_.size() + parts_.reply_begin.size() - 1; }
+
     void check_edge_capacity(std::uint64_t replies) const {
         const std::uint64_t edges = reply_targets_.size() + parts_.reply_begin.size() + replies;
         if (edges + table_.size() >= (std::uint64_t{1} << 32) - 1)
@@ -321,7 +339,7 @@ private:
         const auto now = std::chrono::steady_clock::now();
         if (!force && now - last_progress_ < std::chrono::milliseconds(250)) return;
         last_progress_ = now;
-        options_.progress({table_.size(), expanded_, reply_targets_.size() + parts_.reply_begin.size() - 1});
+        options_.progress({table_.size(), expanded_, edges_built()});
     }
 
     game finish() {
@@ -367,7 +385,8 @@ private:
     // is expanded: freed before the goals' bit sets and the graph's arrays are allocated (and
     // before the trim), they keep the peak down (gridworld_28: 17.2 -> 16.6 bytes per edge).
     void drop_scratch() {
-        experts_.clear();
+        experts_.reset();
+        serial_expert_.reset();
         detail::release(ring_);
         detail::release(frontier_);
         detail::release(last_serial_);
@@ -380,17 +399,25 @@ private:
     bit_set per_state(const program& code, std::uint32_t states, std::uint32_t offset) const {
         bit_set holds(states);
         const std::uint32_t w = c_.layout.words;
-        // Word-aligned ranges: each task writes its own words of the bitset.
-        tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, (states + 63) / 64), [&](const auto& words) {
+        auto evaluate = [&](std::uint32_t from_word, std::uint32_t to_word) {
             std::vector<interval> slots = c_.domains;
             detail::evaluator eval;
-            for (std::uint32_t word = words.begin(); word != words.end(); ++word)
+            for (std::uint32_t word = from_word; word != to_word; ++word)
                 for (std::uint32_t s = word * 64; s < std::min(states, word * 64 + 64); ++s) {
                     const std::span<const std::uint64_t> packed(parts_.packed_states.data() + std::size_t{s} * w, w);
                     c_.load(slots, packed, offset, c_.inputs);
                     c_.load(slots, packed, offset, c_.outputs);
                     if (eval.evaluate(code, slots) == detail::bool_true) holds.insert(s);
                 }
+        };
+        const std::uint32_t words = (states + 63) / 64;
+        if (!parallel_) {
+            evaluate(0, words);
+            return holds;
+        }
+        // Word-aligned ranges: each task writes its own words of the bitset.
+        detail::arena_for(options_.threads).execute([&] {
+            tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, words), [&](const auto& r) { evaluate(r.begin(), r.end()); });
         });
         return holds;
     }
@@ -405,7 +432,9 @@ private:
     compiled_spec c_;
     const compile_options& options_;
     detail::state_table table_;
-    tbb::enumerable_thread_specific<expander> experts_;
+    std::optional<expander> serial_expert_;                           // expands on the calling thread
+    std::optional<tbb::enumerable_thread_specific<expander>> experts_;  // made when a level is expanded in parallel
+    bool parallel_ = false;                                           // whether one was
     game_parts parts_;
     std::vector<std::vector<bool>> step_bits_;
     std::vector<std::uint64_t> frontier_;
@@ -423,7 +452,7 @@ private:
 }  // namespace
 
 game compile(const spec& s, const compile_options& options) {
-    return detail::arena_for(options.threads).execute([&] { return builder(s, options).build(); });
+    return builder(s, options).build();
 }
 
 }  // namespace gr1x

@@ -1,5 +1,7 @@
 #include "solve/attractor.hpp"
 
+#include "core/arena.hpp"
+
 #include <gr1x/solve.hpp>
 
 #include <tbb/blocked_range.h>
@@ -81,7 +83,7 @@ std::uint32_t sweep_levels(const game& g, sweep_scratch& scratch, sweep_stats& s
     for (; !scratch.frontier.empty(); ++level) {
         scratch.next.clear();
         for (node_id t : scratch.frontier) visits += g.predecessors(t).size();
-        if (scratch.frontier.size() >= parallel_level && tbb::this_task_arena::max_concurrency() > 1) {
+        if (scratch.frontier.size() >= parallel_level && concurrency() > 1) {
             tbb::enumerable_thread_specific<std::vector<node_id>> found;
             tbb::parallel_for(tbb::blocked_range<std::size_t>(0, scratch.frontier.size(), 512), [&](const auto& r) {
                 std::vector<node_id>& out = found.local();
@@ -115,7 +117,7 @@ void for_each_in_parallel(const bit_set& members, sweep_scratch& scratch, sweep_
                 visits += visit(static_cast<node_id>(k * 64 + static_cast<std::size_t>(std::countr_zero(w))), seeds);
         stats.edge_visits += visits;
     };
-    if (words * 64 < 4 * parallel_level || tbb::this_task_arena::max_concurrency() == 1) {
+    if (words * 64 < 4 * parallel_level || concurrency() == 1) {
         run(0, words, scratch.frontier);
         return;
     }
@@ -243,16 +245,22 @@ bit_set goal_attractor_with(const game& g, const bit_set& z, const bit_set& goal
 bit_set by_target(const game& g, const bit_set& replies) {
     const auto edges = g.replies_by_target();
     bit_set out(edges.size());
-    // Whole words per task, so that no two tasks write the same word.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.words().size(), 1024), [&](const auto& r) {
-        for (std::size_t w = r.begin(); w != r.end(); ++w) {
+    auto fill = [&](std::size_t from, std::size_t to) {
+        for (std::size_t w = from; w != to; ++w) {
             std::uint64_t bits = 0;
             const std::size_t end = std::min(edges.size(), (w + 1) * 64);
             for (std::size_t k = w * 64; k < end; ++k)
                 bits |= std::uint64_t{replies.contains(g.as_reply(edges[k]))} << (k & 63);
             out.words()[w] = bits;
         }
-    });
+    };
+    if (concurrency() == 1) {
+        fill(0, out.words().size());
+        return out;
+    }
+    // Whole words per task, so that no two tasks write the same word.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.words().size(), 1024),
+                      [&](const auto& r) { fill(r.begin(), r.end()); });
     return out;
 }
 
@@ -275,7 +283,8 @@ const bit_set& assumption_trap::update(const bit_set& open, const bit_set& fresh
                                        sweep_stats& stats) {
     // Isolated: while this round waits for its own parallel loops, its thread must not start
     // another goal's round, which would lease another scratch (a counter per choice) at once.
-    tbb::this_task_arena::isolate([&] {
+    // (A serial run has nothing to isolate from, and must not start TBB.)
+    auto round = [&] {
         auto scratch = pool_.acquire();
         with_width(scratch->counters, [&](auto* counter) {
             using Counter = std::remove_pointer_t<decltype(counter)>;
@@ -283,7 +292,11 @@ const bit_set& assumption_trap::update(const bit_set& open, const bit_set& fresh
             const bit_set candidates = drop_invalid(open, fresh, turned_good, witness, *scratch, stats);
             derive(candidates, good_choice, level, *scratch, stats, counter, witness);
         });
-    });
+    };
+    if (in_serial_run)
+        round();
+    else
+        tbb::this_task_arena::isolate(round);
     return trap_;
 }
 

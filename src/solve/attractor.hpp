@@ -119,9 +119,12 @@ private:
     template <class Counter>
     bit_set drop_invalid(const bit_set& open, const bit_set& fresh, const bit_set& turned_good,
                          const Counter* witness, sweep_scratch& scratch, sweep_stats& stats);
+    // Out of line: inlined into update() (which GCC 12 does once update has two call sites of
+    // its round), the solve of patrol_96 took 8% longer.
     template <class Counter>
-    void derive(const bit_set& candidates, const bit_set& good_choice, std::vector<std::uint32_t>& level,
-                sweep_scratch& scratch, sweep_stats& stats, Counter* counter, Counter* witness);
+    [[gnu::noinline]] void derive(const bit_set& candidates, const bit_set& good_choice,
+                                  std::vector<std::uint32_t>& level, sweep_scratch& scratch, sweep_stats& stats,
+                                  Counter* counter, Counter* witness);
 
     const game& g_;
     const bit_set& z_;

@@ -7,7 +7,6 @@
 #include <gr1x/solve.hpp>
 
 #include <tbb/info.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <string>
@@ -28,13 +27,23 @@ std::vector<std::uint32_t> assumptions_that_matter(const game& g) {
     return out;
 }
 
+bool solved_serially(const game& g, const solve_options& o) {
+    return o.threads == 1 || g.num_edges() < o.serial_below_edges;
+}
+
+// TBB runs no more threads than cores, whatever the arena's slots.
+unsigned threads_used(const solve_options& o) {
+    const auto cores = static_cast<unsigned>(tbb::info::default_concurrency());
+    return o.threads ? std::min(o.threads, cores) : cores;
+}
+
 class gr1_solver {
 public:
     gr1_solver(const game& g, const solve_options& o)
         : g_(g), options_(o), pool_(g), assumptions_(assumptions_that_matter(g)) {
         const auto& env_goals = g.goals(player::env);
         assumptions_by_target_.resize(assumptions_.size());
-        tbb::parallel_for(std::size_t{0}, assumptions_.size(), [&](std::size_t a) {
+        detail::for_each_index(assumptions_.size(), [&](std::size_t a) {
             assumptions_by_target_[a] = detail::by_target(g, env_goals[assumptions_[a]]);
         });
     }
@@ -69,7 +78,7 @@ public:
             if (record) {
                 for (std::size_t j = 0; j < k; ++j) goal(j);  // one at a time: they share trap_levels_
             } else {
-                tbb::parallel_for(std::size_t{0}, k, goal);
+                detail::for_each_index(k, goal);
             }
             bit_set next = z;
             for (const bit_set& y : reach) next &= y;
@@ -130,7 +139,7 @@ private:
             open -= y;
             if (open.empty()) break;  // every state of Z reaches the goal
             std::vector<bit_set> x(assumptions_.size());
-            tbb::parallel_for(std::size_t{0}, assumptions_.size(), [&](std::size_t a) {
+            detail::for_each_index(assumptions_.size(), [&](std::size_t a) {
                 std::vector<std::uint32_t> none;
                 x[a] = open;
                 x[a] -= traps[a].update(open, fresh, turned_good, good_choice, counter ? trap_levels_[a] : none, stats_);
@@ -218,10 +227,9 @@ std::uint64_t solve_memory_bytes(const game& g, const solve_options& options) {
     // assumption a trap with its witnesses, and the scratch of its update.
     const std::uint64_t per_goal = 2 * choice_set + (3 + assumptions) * state_set +
                                    assumptions * (state_set + states * counter) + std::max<std::uint64_t>(assumptions, 1) * scratch;
-    // TBB runs no more threads than cores, whatever the arena's slots.
-    const auto cores = static_cast<unsigned>(tbb::info::default_concurrency());
-    const unsigned threads = options.threads ? std::min(options.threads, cores) : cores;
-    const std::uint64_t at_once = options.record_counter_data ? 1 : std::min<std::uint64_t>(std::max<std::uint64_t>(goals, 1), threads);
+    const std::uint64_t at_once = options.record_counter_data || solved_serially(g, options)
+                                      ? 1
+                                      : std::min<std::uint64_t>(std::max<std::uint64_t>(goals, 1), threads_used(options));
     // Z and its next value, the safe and the winning region, and each goal's least fixpoint;
     // the assumptions in backward order; the deadlock attractor's scratch.
     std::uint64_t kept = (4 + goals) * state_set + assumptions * (g.num_replies() / 8 + 8) + scratch;
@@ -237,7 +245,7 @@ solve_result solve(const game& g, const solve_options& options) {
         throw limit_error("memory limit reached: solving needs about " + std::to_string(solver_bytes >> 20) +
                           " MiB beside the game's " + std::to_string(game_bytes >> 20) + " MiB, more than the limit of " +
                           std::to_string(limit >> 20) + " MiB");
-    return detail::arena_for(options.threads).execute([&] { return gr1_solver(g, options).run(); });
+    return detail::run_with(options.threads, solved_serially(g, options), [&] { return gr1_solver(g, options).run(); });
 }
 
 }  // namespace gr1x

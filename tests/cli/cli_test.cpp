@@ -91,10 +91,30 @@ TEST_CASE("help describes the commands and options", "[cli]") {
         CHECK(check.out.find(option) != std::string::npos);
 }
 
+// A game of more than small_game_edges edges (lift with 7 floors: 55 326), so that TBB runs.
+std::string lift_7() {
+    const auto g = run_process(gr1x_cli + " generate lift --floors 7");
+    REQUIRE(g.exit_code == 0);
+    return write_temp("lift_7.structuredslugs", g.out);
+}
+
 TEST_CASE("check --threads beyond the cores runs on the cores, without a warning", "[cli]") {
-    const auto r = run_process(gr1x_cli + " check --threads 4096 " + specs + "/slugs/ring40.structuredslugs");
+    const auto r = run_process(gr1x_cli + " check --threads 4096 " + lift_7());
     CHECK(r.exit_code == 10);
     CHECK(r.err.empty());
+}
+
+TEST_CASE("small games and one-thread runs do not start TBB", "[cli]") {
+    // TBB loads its allocator library when it starts; the dynamic loader names every library it
+    // loads when LD_DEBUG=files.
+    auto starts_tbb = [](const std::string& args) {
+        const auto r = run_process("LD_DEBUG=files " + gr1x_cli + " check " + args);
+        REQUIRE(r.exit_code == 10);
+        return r.err.find("file=libtbbmalloc") != std::string::npos;
+    };
+    CHECK_FALSE(starts_tbb(specs + "/slugs/ring40.structuredslugs"));  // 3 360 edges
+    CHECK_FALSE(starts_tbb("--threads 1 " + lift_7()));
+    CHECK(starts_tbb("--threads 2 " + lift_7()));
 }
 
 TEST_CASE("check --max-states stops with exit 3 and says how far it got", "[cli]") {

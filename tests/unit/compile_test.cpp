@@ -192,6 +192,7 @@ TEST_CASE("the game does not depend on the number of threads", "[compile]") {
     compile_options one, all;
     one.threads = 1;
     all.threads = 0;
+    all.serial_below_edges = 0;  // the pipeline, not the calling thread alone
     const game a = compile(s, one);
     const game b = compile(s, all);
     REQUIRE(a.num_states() == b.num_states());

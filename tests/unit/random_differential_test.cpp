@@ -260,8 +260,9 @@ private:
             }
             if (!all_solves) continue;
 
-            const solve_result all = solve(g, {.init = mode, .threads = 0, .stop_early = false});
-            const solve_result early = solve(g, {.init = mode, .threads = r_.seed % 2 == 0 ? 0U : 1U, .stop_early = true});
+            const solve_result all = solve(g, {.init = mode, .threads = 0, .serial_below_edges = 0, .stop_early = false});
+            const solve_result early =
+                solve(g, {.init = mode, .threads = r_.seed % 2 == 0 ? 0U : 1U, .serial_below_edges = 0, .stop_early = true});
             if (all.realizable != want)
                 fail(m + "threads=0 says realizable=" + yes_no(all.realizable) + ", the reference " + yes_no(want));
             if (!all.complete) fail(m + "complete=false although stop_early=false (threads=0)");
@@ -542,7 +543,7 @@ TEST_CASE("wide branching: the solver agrees with the reference solver", "[rando
         CHECK(detail::counter_bytes(g) == 2);
         for (unsigned threads : {1U, 0U})
             for (init_mode mode : {init_mode::ae, init_mode::all}) {
-                const solve_result r = solve(g, {.init = mode, .threads = threads, .stop_early = false});
+                const solve_result r = solve(g, {.init = mode, .threads = threads, .serial_below_edges = 0, .stop_early = false});
                 CHECK(r.realizable == (mode == init_mode::ae ? ref.realizable_ae() : ref.realizable_all()));
                 for (node_id s = 0; s < g.num_states(); ++s) {
                     std::vector<std::int64_t> values;

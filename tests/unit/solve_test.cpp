@@ -137,7 +137,7 @@ TEST_CASE("solve stops with limit_error when the game and the solver's memory ex
     CHECK(solve_memory_bytes(g, one_thread) - solve_memory_bytes(g, {.threads = 1, .record_ranks = false}) ==
           2 * 2 * 2 * sizeof(std::uint32_t));
     // Goals solved at the same time each need their own sets; recording counter data solves one at a time.
-    const std::uint64_t two_threads = solve_memory_bytes(g, {.threads = 2});
+    const std::uint64_t two_threads = solve_memory_bytes(g, {.threads = 2, .serial_below_edges = 0});
     if (tbb::info::default_concurrency() > 1) CHECK(two_threads > solve_memory_bytes(g, one_thread));
     CHECK(solve_memory_bytes(g, {.threads = 2, .record_counter_data = true}) ==
           solve_memory_bytes(g, {.threads = 1, .record_counter_data = true}));
@@ -157,7 +157,7 @@ TEST_CASE("ranks count the rounds needed to reach each goal", "[solve]") {
     // A chain s2 -> s1 -> s0, goal only on s0's self-loop.
     const game g = make_game({{{{0, "1", "1"}}}, {{{0, "1", "0"}}}, {{{1, "1", "0"}}}}, {{2}});
     for (unsigned threads : {1U, 0U}) {
-        const solve_result r = solve(g, {.init = init_mode::ae, .threads = threads, .stop_early = false});
+        const solve_result r = solve(g, {.init = init_mode::ae, .threads = threads, .serial_below_edges = 0, .stop_early = false});
         REQUIRE(r.realizable);
         REQUIRE(r.ranks.size() == 1);
         CHECK(r.ranks[0].rank == std::vector<std::uint32_t>{0, 1, 2});
@@ -204,7 +204,7 @@ TEST_CASE("four-byte counters: a choice with 70 001 replies", "[solve][wide]") {
         const game waits = test::compile_text(spec_text(true, true));
         REQUIRE(detail::counter_bytes(waits) == 4);
         CHECK(waits.num_states() == 2 * 70001 - 1);  // (70000, e) is unreachable: e' forbids the top
-        const solve_result r = solve(waits, {.threads = threads, .stop_early = false});
+        const solve_result r = solve(waits, {.threads = threads, .serial_below_edges = 0, .stop_early = false});
         CHECK(r.realizable);
         CHECK(only_y3_loses(waits, r));
 
