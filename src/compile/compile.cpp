@@ -127,7 +127,11 @@ private:
 
 // glibc keeps freed blocks of the heap mapped (the 4 MiB chunks of the reply array among them,
 // once its dynamic mmap threshold has grown past them); give them back before the graph's
-// arrays are allocated, where the peak comes.
+// arrays are allocated, where the peak comes. Not for a small game: there the freed blocks
+// serve the graph's arrays, whose pages are then not fresh (where a page's first write is
+// slow, bench/README.md: lift_8 32.0 -> 30.9 ms), and the peak moves by less than a MiB.
+constexpr std::uint64_t trim_from_edges = std::uint64_t{1} << 20;
+
 void release_freed_memory() {
 #ifdef __GLIBC__
     malloc_trim(0);
@@ -376,8 +380,9 @@ private:
             }
         }
         // The graph puts the choice edges in front of the replies: leave room for them.
+        const std::uint64_t edges = edges_built();
         reply_targets_.move_into(parts_.reply_target, parts_.reply_begin.size() - 1);
-        release_freed_memory();
+        if (edges >= trim_from_edges) release_freed_memory();
         return game(std::move(parts_));
     }
 
