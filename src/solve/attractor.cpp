@@ -70,6 +70,8 @@ auto* numbers_of(Numbers& n) {
     else return n.n32.data();
 }
 
+inline bool has_bit(const std::uint64_t* words, std::size_t i) { return (words[i >> 6] >> (i & 63)) & 1U; }
+
 // Below this many states a level is swept on one thread.
 constexpr std::size_t parallel_level = 4096;
 
@@ -363,16 +365,26 @@ void assumption_trap::derive(const bit_set& candidates, const bit_set& good_choi
     // win (a good reply, or an owner in the trap or outside `open`), or it has fired already.
     // One counter per edge is all the sweep reads at random.
     for_each_in_parallel(candidates, scratch, stats, [&](node_id s, std::vector<node_id>& seeds) {
+        // The arrays' addresses in locals: a store through an 8-bit counter may alias anything,
+        // so the compiler would load them again after each one (patrol_96 on 1 thread: 103.0 ->
+        // 99.3 ms, perf stat -r 15).
+        const auto& forward = g_.graph().m_forward;
+        const std::uint32_t* const row = forward.m_rowstart.data();
+        const node_id* const column = forward.m_column.data();
+        const std::uint64_t* const good = good_choice.words().data();
+        const std::uint64_t* const assumed = assumption_.words().data();
+        const std::uint64_t* const in_z = z_.words().data();
+        const std::uint64_t* const in_trap = trap_.words().data();
+        const std::uint32_t replies_from = g_.num_choices();
         std::uint64_t visits = 0;
         for (node_id c : g_.choices(s)) {
             ++visits;
-            if (good_choice.contains(c - first_choice)) continue;
-            const auto targets = g_.replies(c);
-            const reply_id first = g_.reply_edge(c, 0);
-            visits += targets.size();
+            if (has_bit(good, c - first_choice)) continue;
+            const std::uint32_t begin = row[c], end = row[c + 1];
+            visits += end - begin;
             std::uint32_t pending = 0;
-            for (std::uint32_t k = 0; k < targets.size(); ++k)
-                pending += !assumption_.contains(first + k) && z_.contains(targets[k]) && !trap_.contains(targets[k]);
+            for (std::uint32_t e = begin; e < end; ++e)
+                pending += !has_bit(assumed, e - replies_from) && has_bit(in_z, column[e]) && !has_bit(in_trap, column[e]);
             counter[c - first_choice] = static_cast<Counter>(pending);
             if (pending == 0) {
                 witness[s] = static_cast<Counter>(c);
@@ -390,10 +402,13 @@ void assumption_trap::derive(const bit_set& candidates, const bit_set& good_choi
             using P = decltype(policy);
             const auto choices = g_.predecessors(t);
             const std::uint32_t offset = g_.predecessor_offset(t);
+            // In locals, as above: the counters' stores may alias.
+            const std::uint64_t* const assumed = assumption_by_target_.words().data();
+            Counter* const counts = counter - first_choice;
             for (std::size_t k = 0; k < choices.size(); ++k) {
                 // The assumption's bits are read front to back, the counters at random.
-                if (assumption_by_target_.contains(offset + k)) continue;
-                Counter& pending = counter[choices[k] - first_choice];
+                if (has_bit(assumed, offset + k)) continue;
+                Counter& pending = counts[choices[k]];
                 if (P::load(pending) == 0 || !P::decrement_to_zero(pending)) continue;
                 const node_id s = g_.owner(choices[k]);
                 if (!P::claim(trap_, s)) continue;
