@@ -120,7 +120,9 @@ public:
     }
     /// The state a choice node belongs to. Every choice has exactly one in-edge and choices come
     /// after the states, so their in-edges are the last entries of the backward arrays, in order.
-    node_id owner(node_id c) const { return graph_.m_backward.m_column[num_replies_ + c - num_states_]; }
+    node_id owner(node_id c) const { return owners()[c - num_states_]; }
+    /// owner() of every choice, indexed by c - num_states() (for loops that keep its address).
+    const node_id* owners() const { return graph_.m_backward.m_column.data() + num_replies_; }
 
     /// The choices with a reply into state t, and (aligned) the reply edge ids of those replies.
     std::span<const node_id> predecessors(node_id t) const;

@@ -16,6 +16,8 @@
 namespace gr1x::detail {
 namespace {
 
+inline bool has_bit(const std::uint64_t* words, std::size_t i) { return (words[i >> 6] >> (i & 63)) & 1U; }
+
 // How a sweep touches shared counters and sets: plainly on one thread, atomically when a
 // level is split over threads.
 struct sequential {
@@ -27,12 +29,14 @@ struct sequential {
     static bool decrement_to_zero(Counter& c) {
         return --c == 0;
     }
-    static bool contains(const bit_set& s, std::size_t i) { return s.contains(i); }
-    static bool claim(bit_set& s, std::size_t i) {
-        if (s.contains(i)) return false;
-        s.insert(i);
+    static bool contains(const std::uint64_t* words, std::size_t i) { return has_bit(words, i); }
+    static bool claim(std::uint64_t* words, std::size_t i) {
+        if (has_bit(words, i)) return false;
+        words[i >> 6] |= std::uint64_t{1} << (i & 63);
         return true;
     }
+    static bool contains(const bit_set& s, std::size_t i) { return contains(s.words().data(), i); }
+    static bool claim(bit_set& s, std::size_t i) { return claim(s.words().data(), i); }
 };
 
 struct concurrent {
@@ -44,14 +48,16 @@ struct concurrent {
     static bool decrement_to_zero(Counter& c) {
         return std::atomic_ref<Counter>(c).fetch_sub(1, std::memory_order_relaxed) == 1;
     }
-    static bool contains(const bit_set& s, std::size_t i) {
-        auto& word = const_cast<std::uint64_t&>(s.words()[i >> 6]);
+    static bool contains(const std::uint64_t* words, std::size_t i) {
+        auto& word = const_cast<std::uint64_t&>(words[i >> 6]);
         return (std::atomic_ref<std::uint64_t>(word).load(std::memory_order_relaxed) >> (i & 63)) & 1U;
     }
-    static bool claim(bit_set& s, std::size_t i) {
+    static bool claim(std::uint64_t* words, std::size_t i) {
         const std::uint64_t bit = std::uint64_t{1} << (i & 63);
-        return (std::atomic_ref<std::uint64_t>(s.words()[i >> 6]).fetch_or(bit, std::memory_order_relaxed) & bit) == 0;
+        return (std::atomic_ref<std::uint64_t>(words[i >> 6]).fetch_or(bit, std::memory_order_relaxed) & bit) == 0;
     }
+    static bool contains(const bit_set& s, std::size_t i) { return contains(s.words().data(), i); }
+    static bool claim(bit_set& s, std::size_t i) { return claim(s.words().data(), i); }
 };
 
 // Calls f(numbers) with the numbers at their width.
@@ -69,8 +75,6 @@ auto* numbers_of(Numbers& n) {
     else if constexpr (sizeof(Number) == 2) return n.n16.data();
     else return n.n32.data();
 }
-
-inline bool has_bit(const std::uint64_t* words, std::size_t i) { return (words[i >> 6] >> (i & 63)) & 1U; }
 
 // Below this many states a level is swept on one thread.
 constexpr std::size_t parallel_level = 4096;
@@ -226,13 +230,21 @@ bit_set goal_attractor_with(const game& g, const bit_set& z, const bit_set& goal
     stats.edge_visits += visits;
     sweep_levels(g, scratch, stats, [&](auto policy, node_id t, std::uint32_t level, std::vector<node_id>& out) {
         using P = decltype(policy);
+        // In locals, as in the trap's derive: the 8-bit counters' stores may alias anything.
+        std::uint64_t* const good = good_choice.words().data();
+        std::uint64_t* const joined = reached.words().data();
+        const std::uint64_t* const in_z = z.words().data();
+        const node_id* const owner_of = g.owners();
+        Counter* const counts = counter;
+        const node_id choice_base = first_choice;
         for (node_id c : g.predecessors(t)) {
+            const node_id k = c - choice_base;
             // Most replies lead into a choice already counted; skip them before the owner's
             // lookup, which reads at random.
-            if (P::contains(good_choice, c - first_choice)) continue;
-            const node_id s = g.owner(c);
-            if (!z.contains(s) || P::contains(reached, s) || !P::claim(good_choice, c - first_choice)) continue;
-            if (P::decrement_to_zero(counter[s]) && P::claim(reached, s)) {
+            if (P::contains(good, k)) continue;
+            const node_id s = owner_of[k];
+            if (!has_bit(in_z, s) || P::contains(joined, s) || !P::claim(good, k)) continue;
+            if (P::decrement_to_zero(counts[s]) && P::claim(joined, s)) {
                 if (!rank.empty()) rank[s] = level + 1;
                 out.push_back(s);
             }
