@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -164,6 +165,37 @@ TEST_CASE("check -o writes the result atomically and leaves the file alone on fa
     CHECK(run_process(gr1x_cli + " check --max-states 2 -o " + out + " " + specs + "/slugs/ring40.structuredslugs").exit_code == 3);
     CHECK(read_file(out) == before);
     CHECK(run_process(gr1x_cli + " check -o /nonexistent/dir/out.txt " + specs + "/slugs/delivery.structuredslugs").exit_code == 2);
+    // A new file gets the usual mode (here 0644 under umask 022), a replaced one keeps its own.
+    std::remove(out.c_str());
+    CHECK(run_process("umask 022 && " + gr1x_cli + " check -o " + out + " " + specs + "/slugs/delivery.structuredslugs").exit_code == 10);
+    namespace fs = std::filesystem;
+    CHECK((fs::status(out).permissions() & fs::perms::all) == (fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read));
+    fs::permissions(out, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+    CHECK(run_process(gr1x_cli + " check -o " + out + " " + specs + "/slugs/delivery.structuredslugs").exit_code == 10);
+    CHECK((fs::status(out).permissions() & fs::perms::all) == (fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read));
+}
+
+TEST_CASE("check -o writes into a pipe or device in place and through a link", "[cli]") {
+    const std::string delivery = specs + "/slugs/delivery.structuredslugs";
+    // A renamed file would have replaced the pipe (and, run as root, /dev/null itself).
+    const std::string fifo = "/tmp/gr1x_cli_test_fifo", got = "/tmp/gr1x_cli_test_fifo_read";
+    auto r = run_process("rm -f " + fifo + " " + got + " && mkfifo " + fifo + " && { timeout 10 cat " + fifo + " > " + got + " & } && " +
+                         gr1x_cli + " check --json -o " + fifo + " " + delivery + "; code=$?; wait; exit $code");
+    CHECK(r.exit_code == 10);
+    CHECK(std::filesystem::is_fifo(fifo));
+    CHECK(nlohmann::json::parse(read_file(got)).at("realizable") == true);
+    CHECK(run_process(gr1x_cli + " check -o /dev/null " + delivery).exit_code == 10);
+    CHECK(std::filesystem::is_character_file("/dev/null"));
+    // Through a link: the file it names gets the result, the link stays.
+    const std::string file = "/tmp/gr1x_cli_test_linked.json", link = "/tmp/gr1x_cli_test_link.json";
+    std::remove(file.c_str());
+    std::remove(link.c_str());
+    std::filesystem::create_symlink(file, link);
+    CHECK(run_process(gr1x_cli + " check --json -o " + link + " " + delivery).exit_code == 10);
+    CHECK(std::filesystem::is_symlink(link));
+    CHECK(nlohmann::json::parse(read_file(file)).at("realizable") == true);
+    // A directory is refused.
+    CHECK(run_process(gr1x_cli + " check -o /tmp " + delivery).exit_code == 2);
 }
 
 TEST_CASE("LTLMoP specs: --init all by default, warnings and errors with their lines", "[cli][ltlmop]") {

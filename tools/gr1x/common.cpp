@@ -2,8 +2,10 @@
 
 #include <fmt/core.h>
 
+#include <fcntl.h>
 #include <malloc.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -134,38 +136,72 @@ solve_result solve_game(const game& g, const common_options& o, solve_options op
     return r;
 }
 
+namespace {
+
+failure cannot_write(const std::string& path, int err) {
+    return failure{exit_usage, fmt::format("gr1x: error: cannot write '{}': {}", path, std::strerror(err))};
+}
+
+// Writes all of `text` to fd; on failure returns false with errno set.
+bool write_all(int fd, const std::string& text) {
+    std::size_t done = 0;
+    while (done < text.size()) {
+        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        done += static_cast<std::size_t>(n);
+    }
+    return true;
+}
+
+}  // namespace
+
 void write_output(const common_options& o, const std::string& text) {
     if (o.output.empty()) {
         std::cout << text << std::flush;
         return;
     }
+    // Links are followed, so that the file they name is replaced (or made) and they stay.
+    std::error_code ec;
+    std::filesystem::path target = o.output;
+    for (int hops = 0; hops < 40 && std::filesystem::is_symlink(target, ec); ++hops) {
+        const std::filesystem::path to = std::filesystem::read_symlink(target, ec);
+        target = to.is_absolute() ? to : target.parent_path() / to;
+    }
+    const auto status = std::filesystem::status(target, ec);
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+        // A device, a pipe or a directory is written in place (or refused): a file renamed over
+        // it would replace it, /dev/null included when run as root.
+        const int fd = ::open(target.c_str(), O_WRONLY | O_CLOEXEC);
+        if (fd < 0) throw cannot_write(o.output, errno);
+        const bool written = write_all(fd, text);
+        const int err = errno;
+        ::close(fd);
+        if (!written) throw cannot_write(o.output, err);
+        return;
+    }
     // Write a temporary file beside the target and rename it into place, so that a failed
     // run never leaves a half-written or clobbered file.
-    const std::filesystem::path target(o.output);
     const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
     std::string temp = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
     const int fd = mkstemp(temp.data());
-    if (fd < 0) throw failure{exit_usage, fmt::format("gr1x: error: cannot write '{}': {}", o.output, std::strerror(errno))};
-    std::size_t done = 0;
-    while (done < text.size()) {
-        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            const int err = errno;
-            ::close(fd);
-            std::remove(temp.c_str());
-            throw failure{exit_usage, fmt::format("gr1x: error: cannot write '{}': {}", o.output, std::strerror(err))};
-        }
-        done += static_cast<std::size_t>(n);
+    if (fd < 0) throw cannot_write(o.output, errno);
+    // mkstemp makes the file for its owner alone: give it the mode of the file it replaces, or
+    // the one a new file gets (0666 less the umask).
+    mode_t mode = static_cast<mode_t>(status.permissions()) & 07777;
+    if (!std::filesystem::exists(status)) {
+        const mode_t mask = ::umask(0);
+        ::umask(mask);
+        mode = 0666 & ~mask;
     }
-    const bool synced = ::fsync(fd) == 0;
+    const bool synced = ::fchmod(fd, mode) == 0 && write_all(fd, text) && ::fsync(fd) == 0;
+    const int err = errno;
     ::close(fd);
-    std::error_code ec;
     if (synced) std::filesystem::rename(temp, target, ec);
     if (!synced || ec) {
         std::remove(temp.c_str());
-        throw failure{exit_usage, fmt::format("gr1x: error: cannot write '{}': {}", o.output,
-                                              synced ? ec.message() : std::strerror(errno))};
+        if (synced) throw failure{exit_usage, fmt::format("gr1x: error: cannot write '{}': {}", o.output, ec.message())};
+        throw cannot_write(o.output, err);
     }
 }
 
