@@ -115,14 +115,16 @@ public:
     /// The targets of choice c (its legal system replies); empty: the system is deadlocked.
     std::span<const node_id> replies(node_id c) const { return out(c); }
     /// Reply edge id of the i-th reply of choice c.
-    reply_id reply_edge(node_id c, std::uint32_t i) const {
-        return graph_.m_forward.m_rowstart[c] + i - num_choices_;
-    }
+    reply_id reply_edge(node_id c, std::uint32_t i) const { return as_reply(out_offsets()[c] + i); }
     /// The state a choice node belongs to. Every choice has exactly one in-edge and choices come
     /// after the states, so their in-edges are the last entries of the backward arrays, in order.
     node_id owner(node_id c) const { return owners()[c - num_states_]; }
     /// owner() of every choice, indexed by c - num_states() (for loops that keep its address).
     const node_id* owners() const { return graph_.m_backward.m_column.data() + num_replies_; }
+    /// The forward arrays, for the same loops: node n's out-edges are the graph edges
+    /// out_offsets()[n] .. out_offsets()[n + 1] - 1, going to out_targets()[e].
+    const std::uint32_t* out_offsets() const { return graph_.m_forward.m_rowstart.data(); }
+    const node_id* out_targets() const { return graph_.m_forward.m_column.data(); }
 
     /// The choices with a reply into state t, and (aligned) the reply edge ids of those replies.
     std::span<const node_id> predecessors(node_id t) const;
@@ -151,8 +153,7 @@ public:
 private:
     void build_graph(game_parts& p);
     std::span<const node_id> out(node_id n) const {
-        const auto& f = graph_.m_forward;
-        return std::span<const node_id>(f.m_column).subspan(f.m_rowstart[n], f.m_rowstart[n + 1] - f.m_rowstart[n]);
+        return std::span<const node_id>(out_targets() + out_offsets()[n], out_offsets()[n + 1] - out_offsets()[n]);
     }
 
     state_layout layout_;

@@ -20,9 +20,13 @@ public:
         clear_padding();
     }
 
+    /// Bit i of a word array laid out as a bit_set's, for loops that keep the array's address.
+    static bool contains(const std::uint64_t* words, std::size_t i) { return (words[i >> 6] >> (i & 63)) & 1U; }
+    static void insert(std::uint64_t* words, std::size_t i) { words[i >> 6] |= std::uint64_t{1} << (i & 63); }
+
     std::size_t size() const { return size_; }
-    bool contains(std::size_t i) const { return (words_[i >> 6] >> (i & 63)) & 1U; }
-    void insert(std::size_t i) { words_[i >> 6] |= std::uint64_t{1} << (i & 63); }
+    bool contains(std::size_t i) const { return contains(words_.data(), i); }
+    void insert(std::size_t i) { insert(words_.data(), i); }
     void erase(std::size_t i) { words_[i >> 6] &= ~(std::uint64_t{1} << (i & 63)); }
     void assign(std::size_t i, bool value) { value ? insert(i) : erase(i); }
     /// Inserts first, first + 1, ..., last - 1.

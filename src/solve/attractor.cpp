@@ -16,8 +16,6 @@
 namespace gr1x::detail {
 namespace {
 
-inline bool has_bit(const std::uint64_t* words, std::size_t i) { return (words[i >> 6] >> (i & 63)) & 1U; }
-
 // How a sweep touches shared counters and sets: plainly on one thread, atomically when a
 // level is split over threads.
 struct sequential {
@@ -29,10 +27,10 @@ struct sequential {
     static bool decrement_to_zero(Counter& c) {
         return --c == 0;
     }
-    static bool contains(const std::uint64_t* words, std::size_t i) { return has_bit(words, i); }
+    static bool contains(const std::uint64_t* words, std::size_t i) { return bit_set::contains(words, i); }
     static bool claim(std::uint64_t* words, std::size_t i) {
-        if (has_bit(words, i)) return false;
-        words[i >> 6] |= std::uint64_t{1} << (i & 63);
+        if (bit_set::contains(words, i)) return false;
+        bit_set::insert(words, i);
         return true;
     }
     static bool contains(const bit_set& s, std::size_t i) { return contains(s.words().data(), i); }
@@ -243,7 +241,7 @@ bit_set goal_attractor_with(const game& g, const bit_set& z, const bit_set& goal
             // lookup, which reads at random.
             if (P::contains(good, k)) continue;
             const node_id s = owner_of[k];
-            if (!has_bit(in_z, s) || P::contains(joined, s) || !P::claim(good, k)) continue;
+            if (!bit_set::contains(in_z, s) || P::contains(joined, s) || !P::claim(good, k)) continue;
             if (P::decrement_to_zero(counts[s]) && P::claim(joined, s)) {
                 if (!rank.empty()) rank[s] = level + 1;
                 out.push_back(s);
@@ -380,23 +378,22 @@ void assumption_trap::derive(const bit_set& candidates, const bit_set& good_choi
         // The arrays' addresses in locals: a store through an 8-bit counter may alias anything,
         // so the compiler would load them again after each one (patrol_96 on 1 thread: 103.0 ->
         // 99.3 ms, perf stat -r 15).
-        const auto& forward = g_.graph().m_forward;
-        const std::uint32_t* const row = forward.m_rowstart.data();
-        const node_id* const column = forward.m_column.data();
+        const std::uint32_t* const row = g_.out_offsets();
+        const node_id* const column = g_.out_targets();
         const std::uint64_t* const good = good_choice.words().data();
         const std::uint64_t* const assumed = assumption_.words().data();
         const std::uint64_t* const in_z = z_.words().data();
         const std::uint64_t* const in_trap = trap_.words().data();
-        const std::uint32_t replies_from = g_.num_choices();
+        const std::uint32_t replies_from = g_.num_choices();  // graph edge e is reply e - this (as_reply)
         std::uint64_t visits = 0;
         for (node_id c : g_.choices(s)) {
             ++visits;
-            if (has_bit(good, c - first_choice)) continue;
+            if (bit_set::contains(good, c - first_choice)) continue;
             const std::uint32_t begin = row[c], end = row[c + 1];
             visits += end - begin;
             std::uint32_t pending = 0;
             for (std::uint32_t e = begin; e < end; ++e)
-                pending += !has_bit(assumed, e - replies_from) && has_bit(in_z, column[e]) && !has_bit(in_trap, column[e]);
+                pending += !bit_set::contains(assumed, e - replies_from) && bit_set::contains(in_z, column[e]) && !bit_set::contains(in_trap, column[e]);
             counter[c - first_choice] = static_cast<Counter>(pending);
             if (pending == 0) {
                 witness[s] = static_cast<Counter>(c);
@@ -419,7 +416,7 @@ void assumption_trap::derive(const bit_set& candidates, const bit_set& good_choi
             Counter* const counts = counter - first_choice;
             for (std::size_t k = 0; k < choices.size(); ++k) {
                 // The assumption's bits are read front to back, the counters at random.
-                if (has_bit(assumed, offset + k)) continue;
+                if (bit_set::contains(assumed, offset + k)) continue;
                 Counter& pending = counts[choices[k]];
                 if (P::load(pending) == 0 || !P::decrement_to_zero(pending)) continue;
                 const node_id s = g_.owner(choices[k]);

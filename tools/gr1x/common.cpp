@@ -138,8 +138,8 @@ solve_result solve_game(const game& g, const common_options& o, solve_options op
 
 namespace {
 
-failure cannot_write(const std::string& path, int err) {
-    return failure{exit_usage, fmt::format("gr1x: error: cannot write '{}': {}", path, std::strerror(err))};
+failure cannot_write(const std::string& path, const std::string& reason) {
+    return failure{exit_usage, fmt::format("gr1x: error: cannot write '{}': {}", path, reason)};
 }
 
 // Writes all of `text` to fd; on failure returns false with errno set.
@@ -173,11 +173,11 @@ void write_output(const common_options& o, const std::string& text) {
         // A device, a pipe or a directory is written in place (or refused): a file renamed over
         // it would replace it, /dev/null included when run as root.
         const int fd = ::open(target.c_str(), O_WRONLY | O_CLOEXEC);
-        if (fd < 0) throw cannot_write(o.output, errno);
+        if (fd < 0) throw cannot_write(o.output, std::strerror(errno));
         const bool written = write_all(fd, text);
         const int err = errno;
         ::close(fd);
-        if (!written) throw cannot_write(o.output, err);
+        if (!written) throw cannot_write(o.output, std::strerror(err));
         return;
     }
     // Write a temporary file beside the target and rename it into place, so that a failed
@@ -185,7 +185,7 @@ void write_output(const common_options& o, const std::string& text) {
     const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
     std::string temp = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
     const int fd = mkstemp(temp.data());
-    if (fd < 0) throw cannot_write(o.output, errno);
+    if (fd < 0) throw cannot_write(o.output, std::strerror(errno));
     // mkstemp makes the file for its owner alone: give it the mode of the file it replaces, or
     // the one a new file gets (0666 less the umask).
     mode_t mode = static_cast<mode_t>(status.permissions()) & 07777;
@@ -200,8 +200,7 @@ void write_output(const common_options& o, const std::string& text) {
     if (synced) std::filesystem::rename(temp, target, ec);
     if (!synced || ec) {
         std::remove(temp.c_str());
-        if (synced) throw failure{exit_usage, fmt::format("gr1x: error: cannot write '{}': {}", o.output, ec.message())};
-        throw cannot_write(o.output, err);
+        throw cannot_write(o.output, synced ? ec.message() : std::strerror(err));
     }
 }
 
