@@ -11,9 +11,13 @@
 /// reply). A step of the play is one reply edge, so the liveness goals, which are
 /// predicates over steps, are sets of reply edges.
 ///
-/// Storage is Boost's bidirectional compressed_sparse_row_graph with 32-bit indices, filled
-/// in place from the builder's arrays (12 bytes per edge at the peak, not 16 as through its
-/// edge-list constructor); successor and predecessor lists are exposed as spans over its arrays.
+/// A state's choices are consecutive node ids, and each choice has one state: those edges are
+/// two offset tables (choices per state, state per choice). The reply edges are stored in
+/// Boost's bidirectional compressed_sparse_row_graph with 32-bit indices, over all nodes, its
+/// edge index being the reply id; it is filled in place from the builder's arrays, and
+/// successor and predecessor lists are exposed as spans over its arrays. Keeping the choice
+/// edges out of it saves 8 bytes per choice node (its column, backward column and backward edge
+/// id, less the state of each choice) and keeps Boost's arrays to the edges the sweeps read.
 
 #include <gr1x/spec.hpp>
 #include <gr1x/state_set.hpp>
@@ -21,6 +25,7 @@
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 
 #include <cstdint>
+#include <ranges>
 #include <span>
 #include <string>
 #include <vector>
@@ -30,6 +35,8 @@ namespace gr1x {
 using node_id = std::uint32_t;
 /// Index of a reply edge (choice -> state), counted from 0.
 using reply_id = std::uint32_t;
+/// Consecutive node ids (a state's choices).
+using node_range = std::ranges::iota_view<node_id, node_id>;
 
 /// compile and solve handle games with fewer edges than this on the calling thread alone,
 /// without starting TBB: its start costs a process about 3.5 ms, more than such a game takes.
@@ -92,6 +99,8 @@ struct game_parts {
 
 class game {
 public:
+    /// The reply edges (choice -> state) over all nodes; edge index = reply id. The state ->
+    /// choice edges are not in it (see choices() and owner()).
     using graph_type = boost::compressed_sparse_row_graph<boost::bidirectionalS, void, void, boost::no_property,
                                                           std::uint32_t, std::uint32_t>;
 
@@ -109,29 +118,31 @@ public:
 
     bool is_choice(node_id n) const { return n >= num_states_; }
 
-    /// The choice nodes of state s (its legal environment moves), consecutive node ids; empty:
-    /// the environment is deadlocked.
-    std::span<const node_id> choices(node_id s) const { return out(s); }
+    /// The choice nodes of state s (its legal environment moves); empty: the environment is
+    /// deadlocked.
+    node_range choices(node_id s) const {
+        return node_range(num_states_ + choice_begin_[s], num_states_ + choice_begin_[s + 1]);
+    }
     /// The targets of choice c (its legal system replies); empty: the system is deadlocked.
-    std::span<const node_id> replies(node_id c) const { return out(c); }
+    std::span<const node_id> replies(node_id c) const {
+        return std::span<const node_id>(out_targets() + out_offsets()[c], out_offsets()[c + 1] - out_offsets()[c]);
+    }
     /// Reply edge id of the i-th reply of choice c.
-    reply_id reply_edge(node_id c, std::uint32_t i) const { return as_reply(out_offsets()[c] + i); }
-    /// The state a choice node belongs to. Every choice has exactly one in-edge and choices come
-    /// after the states, so their in-edges are the last entries of the backward arrays, in order.
-    node_id owner(node_id c) const { return owners()[c - num_states_]; }
+    reply_id reply_edge(node_id c, std::uint32_t i) const { return out_offsets()[c] + i; }
+    /// The state a choice node belongs to.
+    node_id owner(node_id c) const { return owners_[c - num_states_]; }
     /// owner() of every choice, indexed by c - num_states() (for loops that keep its address).
-    const node_id* owners() const { return graph_.m_backward.m_column.data() + num_replies_; }
-    /// The forward arrays, for the same loops: node n's out-edges are the graph edges
-    /// out_offsets()[n] .. out_offsets()[n + 1] - 1, going to out_targets()[e].
+    const node_id* owners() const { return owners_.data(); }
+    /// The forward arrays, for the same loops: choice c's replies are the reply edges
+    /// out_offsets()[c] .. out_offsets()[c + 1] - 1, going to out_targets()[e].
     const std::uint32_t* out_offsets() const { return graph_.m_forward.m_rowstart.data(); }
     const node_id* out_targets() const { return graph_.m_forward.m_column.data(); }
 
     /// The choices with a reply into state t, and (aligned) the reply edge ids of those replies.
     std::span<const node_id> predecessors(node_id t) const;
-    std::span<const std::uint32_t> predecessor_edges(node_id t) const;
-    reply_id as_reply(std::uint32_t graph_edge) const { return graph_edge - num_choices_; }
+    std::span<const reply_id> predecessor_edges(node_id t) const;
     /// The reply edge ids in backward order: predecessor_edges(t) for t = 0, 1, … concatenated.
-    std::span<const std::uint32_t> replies_by_target() const;
+    std::span<const reply_id> replies_by_target() const;
     /// Where predecessor_edges(t) starts in replies_by_target().
     std::uint32_t predecessor_offset(node_id t) const { return graph_.m_backward.m_rowstart[t]; }
 
@@ -144,7 +155,7 @@ public:
     }
     std::int64_t value(node_id s, std::uint32_t var) const { return layout_.value(packed(s), var); }
 
-    /// The underlying Boost.Graph, for generic BGL algorithms.
+    /// The reply edges as a Boost.Graph, for generic BGL algorithms (see graph_type).
     const graph_type& graph() const { return graph_; }
 
     /// Bytes held by the graph, goals and states (for memory reports).
@@ -152,15 +163,14 @@ public:
 
 private:
     void build_graph(game_parts& p);
-    std::span<const node_id> out(node_id n) const {
-        return std::span<const node_id>(out_targets() + out_offsets()[n], out_offsets()[n + 1] - out_offsets()[n]);
-    }
 
     state_layout layout_;
     std::vector<std::uint64_t> packed_states_;
     std::uint32_t num_states_ = 0;
     std::uint32_t num_choices_ = 0;
     std::uint32_t num_replies_ = 0;
+    std::vector<std::uint32_t> choice_begin_;  ///< per state, size states+1: its choices, from 0
+    std::vector<node_id> owners_;              ///< per choice: its state
     graph_type graph_;
     gr1x::initial_states initial_;
     std::vector<bit_set> env_goals_;

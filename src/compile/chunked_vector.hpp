@@ -29,10 +29,9 @@ public:
     }
     std::size_t memory_bytes() const { return chunks_.size() * chunk * sizeof(T); }
 
-    /// Appends everything to `out` (reserving `extra` more elements beyond) and empties this,
-    /// freeing each chunk as soon as it is copied.
-    void move_into(std::vector<T>& out, std::size_t extra = 0) {
-        reserve_mapped(out, out.size() + size_ + extra);
+    /// Appends everything to `out` and empties this, freeing each chunk as soon as it is copied.
+    void move_into(std::vector<T>& out) {
+        reserve_mapped(out, out.size() + size_);
         for (std::size_t k = 0; k < chunks_.size(); ++k) {
             const std::size_t n = std::min(chunk, size_ - k * chunk);
             out.insert(out.end(), chunks_[k].get(), chunks_[k].get() + n);

@@ -325,10 +325,11 @@ private:
         const std::uint64_t states = table_.size();
         const std::uint64_t choices = parts_.reply_begin.size();
         const std::uint64_t replies = reply_targets_.size();
-        // The peak comes when the graph is built: its 12 bytes per edge and 8 per node, the
-        // builder's offset tables and the packed states; the index of states is gone by then.
-        return table_.memory_bytes() + 4 * (states + choices) + replies * step_bits_.size() / 8 +
-               12 * (choices + replies) + 8 * (states + choices);
+        // The peak comes when the graph is built: its 12 bytes per reply edge and 12 per node
+        // (two row starts, a choice's state, a state's first choice), the builder's offset
+        // tables and the packed states; the index of states is gone by then.
+        return table_.memory_bytes() + 4 * (states + choices) + replies * step_bits_.size() / 8 + 12 * replies +
+               12 * (states + choices);
     }
 
     void check_memory() const {
@@ -379,9 +380,8 @@ private:
                 out.push_back(std::move(edges));
             }
         }
-        // The graph puts the choice edges in front of the replies: leave room for them.
         const std::uint64_t edges = edges_built();
-        reply_targets_.move_into(parts_.reply_target, parts_.reply_begin.size() - 1);
+        reply_targets_.move_into(parts_.reply_target);
         if (edges >= trim_from_edges) release_freed_memory();
         return game(std::move(parts_));
     }

@@ -4,6 +4,7 @@
 #include "core/populate.hpp"
 #include "core/release.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <utility>
 
@@ -65,35 +66,23 @@ game::game(game_parts&& p) : layout_(std::move(p.layout)) {
     build_graph(p);
 }
 
-// The parts are already in CSR order: state s's out-edges go to its choices (the k-th state ->
-// choice edge goes to choice k), then each choice's to its targets. The backward arrays list,
-// per node, the sources and forward edge ids of its in-edges in forward order, as Boost's own
-// constructor does.
+// The parts are already in CSR order: choice c's replies go to its targets. The backward
+// arrays list, per node, the sources and reply ids of its in-edges in forward order, as
+// Boost's own constructor does.
 void game::build_graph(game_parts& p) {
+    choice_begin_ = std::move(p.choice_begin);
+    detail::reserve_mapped(owners_, num_choices_);
+    owners_.resize(num_choices_);
+    for (node_id s = 0; s < num_states_; ++s)
+        std::fill(owners_.begin() + choice_begin_[s], owners_.begin() + choice_begin_[s + 1], s);
+
     const std::uint32_t nodes = num_nodes();
     auto& f = graph_.m_forward;
     detail::reserve_mapped(f.m_rowstart, std::size_t{nodes} + 1);
-    f.m_rowstart.resize(std::size_t{nodes} + 1);
-    for (std::uint32_t s = 0; s <= num_states_; ++s) f.m_rowstart[s] = p.choice_begin[s];
-    for (std::uint32_t c = 1; c <= num_choices_; ++c) f.m_rowstart[num_states_ + c] = num_choices_ + p.reply_begin[c];
-    // The replies' buffer becomes the column array when it has room for the choices; otherwise
-    // an exact-size copy (vector::insert would double the capacity, ~2.5 bytes per edge wasted).
-    const std::size_t columns = std::size_t{num_choices_} + num_replies_;
-    if (p.reply_target.capacity() >= columns) {
-        f.m_column = std::move(p.reply_target);
-        detail::reserve_mapped(f.m_column, columns);
-        f.m_column.insert(f.m_column.begin(), num_choices_, 0);
-    } else {
-        detail::reserve_mapped(f.m_column, columns);
-        f.m_column.resize(num_choices_);
-        f.m_column.insert(f.m_column.end(), p.reply_target.begin(), p.reply_target.end());
-        detail::release(p.reply_target);
-    }
-    for (std::uint32_t c = 0; c < num_choices_; ++c) f.m_column[c] = num_states_ + c;
-
-    // The builder's offset tables are not needed any more: free them before the backward arrays.
-    detail::release(p.choice_begin);
-    detail::release(p.reply_begin);
+    f.m_rowstart.assign(std::size_t{num_states_} + 1, 0);  // states have no reply edges
+    f.m_rowstart.insert(f.m_rowstart.end(), p.reply_begin.begin() + 1, p.reply_begin.end());
+    detail::release(p.reply_begin);  // before the backward arrays
+    f.m_column = std::move(p.reply_target);
 
     // Counting sort by target, in forward order; m_rowstart[t] serves as t's write cursor and is
     // shifted back afterwards, so no cursor array is needed.
@@ -107,10 +96,10 @@ void game::build_graph(game_parts& p) {
     b.m_column.resize(f.m_column.size());
     detail::reserve_mapped(b.m_edge_properties, f.m_column.size());
     b.m_edge_properties.resize(f.m_column.size());
-    for (node_id source = 0; source < nodes; ++source)
-        for (std::uint32_t e = f.m_rowstart[source]; e < f.m_rowstart[source + 1]; ++e) {
+    for (node_id c = num_states_; c < nodes; ++c)
+        for (reply_id e = f.m_rowstart[c]; e < f.m_rowstart[c + 1]; ++e) {
             const std::uint32_t at = b.m_rowstart[f.m_column[e]]++;
-            b.m_column[at] = source;
+            b.m_column[at] = c;
             b.m_edge_properties[at] = e;
         }
     // Each cursor now points at the next row's start: shift them back by one row.
@@ -123,20 +112,17 @@ std::span<const node_id> game::predecessors(node_id t) const {
     return std::span<const node_id>(b.m_column).subspan(b.m_rowstart[t], b.m_rowstart[t + 1] - b.m_rowstart[t]);
 }
 
-std::span<const std::uint32_t> game::predecessor_edges(node_id t) const {
+std::span<const reply_id> game::predecessor_edges(node_id t) const {
     const auto& b = graph_.m_backward;
-    return std::span<const std::uint32_t>(b.m_edge_properties)
+    return std::span<const reply_id>(b.m_edge_properties)
         .subspan(b.m_rowstart[t], b.m_rowstart[t + 1] - b.m_rowstart[t]);
 }
 
-std::span<const std::uint32_t> game::replies_by_target() const {
-    // States come first, and only reply edges end in states.
-    return std::span<const std::uint32_t>(graph_.m_backward.m_edge_properties).first(num_replies_);
-}
+std::span<const reply_id> game::replies_by_target() const { return graph_.m_backward.m_edge_properties; }
 
 std::size_t game::memory_bytes() const {
     auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-    std::size_t total = bytes(packed_states_) + bytes(graph_.m_forward.m_rowstart) + bytes(graph_.m_forward.m_column) +
+    std::size_t total = bytes(packed_states_) + bytes(choice_begin_) + bytes(owners_) + bytes(graph_.m_forward.m_rowstart) + bytes(graph_.m_forward.m_column) +
                         bytes(graph_.m_backward.m_rowstart) + bytes(graph_.m_backward.m_column) +
                         bytes(graph_.m_backward.m_edge_properties) + bytes(initial_.states) + bytes(initial_.group_begin);
     for (const auto* goals : {&env_goals_, &sys_goals_})

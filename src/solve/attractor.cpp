@@ -262,7 +262,7 @@ bit_set by_target(const game& g, const bit_set& replies) {
             std::uint64_t bits = 0;
             const std::size_t end = std::min(edges.size(), (w + 1) * 64);
             for (std::size_t k = w * 64; k < end; ++k)
-                bits |= std::uint64_t{replies.contains(g.as_reply(edges[k]))} << (k & 63);
+                bits |= std::uint64_t{replies.contains(edges[k])} << (k & 63);
             out.words()[w] = bits;
         }
     };
@@ -384,7 +384,6 @@ void assumption_trap::derive(const bit_set& candidates, const bit_set& good_choi
         const std::uint64_t* const assumed = assumption_.words().data();
         const std::uint64_t* const in_z = z_.words().data();
         const std::uint64_t* const in_trap = trap_.words().data();
-        const std::uint32_t replies_from = g_.num_choices();  // graph edge e is reply e - this (as_reply)
         std::uint64_t visits = 0;
         for (node_id c : g_.choices(s)) {
             ++visits;
@@ -393,7 +392,7 @@ void assumption_trap::derive(const bit_set& candidates, const bit_set& good_choi
             visits += end - begin;
             std::uint32_t pending = 0;
             for (std::uint32_t e = begin; e < end; ++e)
-                pending += !bit_set::contains(assumed, e - replies_from) && bit_set::contains(in_z, column[e]) && !bit_set::contains(in_trap, column[e]);
+                pending += !bit_set::contains(assumed, e) && bit_set::contains(in_z, column[e]) && !bit_set::contains(in_trap, column[e]);
             counter[c - first_choice] = static_cast<Counter>(pending);
             if (pending == 0) {
                 witness[s] = static_cast<Counter>(c);

@@ -66,7 +66,7 @@ b' <-> a'
         const auto p = g.predecessors(t);
         const auto e = g.predecessor_edges(t);
         REQUIRE(p.size() == e.size());
-        for (std::size_t k = 0; k < p.size(); ++k) CHECK(g.replies(p[k])[g.as_reply(e[k]) - g.reply_edge(p[k], 0)] == t);
+        for (std::size_t k = 0; k < p.size(); ++k) CHECK(g.replies(p[k])[e[k] - g.reply_edge(p[k], 0)] == t);
         // replies_by_target() is the predecessor edge lists end to end.
         REQUIRE(g.predecessor_offset(t) == preds);
         for (std::size_t k = 0; k < e.size(); ++k) CHECK(g.replies_by_target()[preds + k] == e[k]);
@@ -199,9 +199,9 @@ TEST_CASE("the game does not depend on the number of threads", "[compile]") {
     REQUIRE(a.num_replies() == b.num_replies());
     CHECK(a.num_states() == 420);  // 20 positions x (no request or one of 20), of 2^40 valuations
     for (node_id n = 0; n < a.num_nodes(); ++n) {
-        const auto sa = a.is_choice(n) ? a.replies(n) : a.choices(n);
-        const auto sb = b.is_choice(n) ? b.replies(n) : b.choices(n);
-        REQUIRE(std::equal(sa.begin(), sa.end(), sb.begin(), sb.end()));
+        const bool same = a.is_choice(n) ? std::ranges::equal(a.replies(n), b.replies(n))
+                                         : std::ranges::equal(a.choices(n), b.choices(n));
+        REQUIRE(same);
     }
     for (node_id n = 0; n < a.num_states(); ++n) CHECK(values_of(a, n) == values_of(b, n));
 }

@@ -37,11 +37,10 @@ TEST_CASE("the game's graph is the one Boost's own CSR constructor builds", "[ga
     std::mt19937_64 rng(7);
     for (int round = 0; round < 20; ++round) {
         game_parts parts = random_parts(rng, 1 + static_cast<std::uint32_t>(rng() % 60));
-        // The same edges, listed for Boost: state -> choice, then choice -> target.
+        // The reply edges, listed for Boost; the state -> choice edges are offset tables.
         const std::uint32_t states = static_cast<std::uint32_t>(parts.choice_begin.size() - 1);
+        const std::vector<std::uint32_t> choice_begin = parts.choice_begin;
         std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
-        for (std::uint32_t s = 0; s < states; ++s)
-            for (std::uint32_t c = parts.choice_begin[s]; c < parts.choice_begin[s + 1]; ++c) edges.push_back({s, states + c});
         for (std::uint32_t c = 0; c + 1 < parts.reply_begin.size(); ++c)
             for (std::uint32_t r = parts.reply_begin[c]; r < parts.reply_begin[c + 1]; ++r)
                 edges.push_back({states + c, parts.reply_target[r]});
@@ -66,9 +65,25 @@ TEST_CASE("the game's graph is the one Boost's own CSR constructor builds", "[ga
             CHECK(listing(actual, v, false) == listing(expected, v, false));
             CHECK(listing(actual, v, true) == listing(expected, v, true));
         }
-        for (node_id c = g.num_states(); c < g.num_nodes(); ++c) {
-            REQUIRE(g.predecessors(c).size() == 1);
-            CHECK(g.choices(g.owner(c)).size() > 0);
+        // Boost's edge index is the reply id, in the order of the predecessor lists.
+        for (node_id t = 0; t < states; ++t) {
+            const auto preds = g.predecessors(t);
+            const auto ids = g.predecessor_edges(t);
+            REQUIRE(preds.size() == ids.size());
+            for (std::size_t k = 0; k < preds.size(); ++k) {
+                const reply_id first = g.reply_edge(preds[k], 0);
+                REQUIRE(ids[k] - first < g.replies(preds[k]).size());
+                CHECK(g.replies(preds[k])[ids[k] - first] == t);
+            }
         }
+        for (node_id s = 0; s < states; ++s) {
+            REQUIRE(g.choices(s).size() == choice_begin[s + 1] - choice_begin[s]);
+            if (!g.choices(s).empty()) CHECK(g.choices(s).front() == states + choice_begin[s]);
+            for (node_id c : g.choices(s)) {
+                CHECK(g.owner(c) == s);
+                CHECK(g.owners()[c - states] == s);
+            }
+        }
+        CHECK(g.num_edges() == std::uint64_t{g.num_choices()} + g.num_replies());
     }
 }

@@ -228,7 +228,7 @@ TEST_CASE("by_target renumbers a set of reply edges in the order of the predeces
     for (node_id t = 0; t < g.num_states(); ++t) {
         const auto edges = g.predecessor_edges(t);
         for (std::size_t k = 0; k < edges.size(); ++k)
-            CHECK(renumbered.contains(g.predecessor_offset(t) + k) == goal.contains(g.as_reply(edges[k])));
+            CHECK(renumbered.contains(g.predecessor_offset(t) + k) == goal.contains(edges[k]));
     }
     // Into state 0 come replies 1 (in the goal) and 3; into state 1, replies 0 and 2 (in the goal).
     CHECK(members(renumbered) == std::vector<bool>{true, false, false, true});
