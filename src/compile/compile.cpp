@@ -70,6 +70,11 @@ public:
             c_.load(slots_, s, 0, c_.inputs);
             c_.load(slots_, s, 0, c_.outputs);
             specialize_step_goals(state_goals_, c_.step_goal_programs);
+            choice_goals_ = state_goals_;
+            goals_per_move_.clear();
+            for (std::uint32_t g = 0; g < state_goals_.size(); ++g)
+                if (reads_next_input(state_goals_[g])) goals_per_move_.push_back(g);
+            if (goals_per_move_.empty()) note_goal_outputs();
             moves_.clear();
             c_.env_trans->prepare(*env_ws_, slots_);
             c_.env_trans->solve(*env_ws_, slots_, moves_);
@@ -77,13 +82,14 @@ public:
             // When no SYS_TRANS conjunct reads the next inputs, all moves get the same replies,
             // and without step goals nothing reads a move's values.
             const bool replies_per_move = c_.sys_trans->reads_late_slots(*sys_ws_);
-            const bool load_moves = replies_per_move || !c_.step_goal_programs.empty();
+            const bool load_moves = replies_per_move || !goals_per_move_.empty();
             e.choice_counts.push_back(static_cast<std::uint32_t>(moves_.size() / w));
             for (std::size_t m = 0; m < moves_.size(); m += w) {
                 const std::span<const std::uint64_t> x(moves_.data() + m, w);
-                if (load_moves) {
-                    c_.load(slots_, x, c_.n, c_.inputs);
-                    specialize_step_goals(choice_goals_, state_goals_);
+                if (load_moves) c_.load(slots_, x, c_.n, c_.inputs);
+                if (!goals_per_move_.empty()) {
+                    for (std::uint32_t g : goals_per_move_) choice_goals_[g] = detail::specialize(state_goals_[g], slots_);
+                    note_goal_outputs();
                 }
                 if (replies_per_move || m == 0) {
                     replies_.clear();
@@ -102,19 +108,32 @@ public:
     }
 
 private:
-    // Step goals are partially evaluated once per state and once per move, so that each
-    // reply only evaluates what depends on the next outputs (often nothing).
+    // Step goals are partially evaluated once per state, and again once per move where they
+    // read the next inputs, so that each reply only evaluates what depends on the next outputs
+    // (often nothing), loading only the outputs that those residuals read.
     void specialize_step_goals(std::vector<program>& out, const std::vector<program>& from) {
         out.resize(from.size());
         for (std::size_t g = 0; g < from.size(); ++g) out[g] = detail::specialize(from[g], slots_);
     }
 
+    bool reads_next_input(const program& p) const {
+        return std::any_of(p.support.begin(), p.support.end(), [&](detail::slot_id v) { return v >= c_.n && c_.layout.variables[v - c_.n].owner == player::env; });
+    }
+
+    // The next outputs the choice's goals still read: what each of its replies must load.
+    void note_goal_outputs() {
+        goal_outputs_.clear();
+        for (const program& p : choice_goals_)
+            for (detail::slot_id v : p.support) goal_outputs_.push_back(v - c_.n);  // residuals read next outputs only
+        std::sort(goal_outputs_.begin(), goal_outputs_.end());
+        goal_outputs_.erase(std::unique(goal_outputs_.begin(), goal_outputs_.end()), goal_outputs_.end());
+    }
+
     void record_step_goals(expansion& e, std::span<const std::uint64_t> y) {
-        const bool open = std::any_of(choice_goals_.begin(), choice_goals_.end(), [](const program& p) { return !p.is_constant(); });
-        if (open) c_.load(slots_, y, c_.n, c_.outputs);
+        c_.load(slots_, y, c_.n, goal_outputs_);
         for (const program& p : choice_goals_)
             e.step_goal_bits.push_back(p.is_constant() ? p.is_constant(true) : eval_.evaluate(p, slots_) == detail::bool_true);
-        if (open) c_.forget(slots_, c_.n, c_.outputs);
+        c_.forget(slots_, c_.n, goal_outputs_);
     }
 
     const compiled_spec& c_;
@@ -122,6 +141,8 @@ private:
     std::unique_ptr<section_solver::workspace> env_ws_, sys_ws_;
     detail::evaluator eval_;
     std::vector<program> state_goals_, choice_goals_;
+    std::vector<std::uint32_t> goals_per_move_;  // the state's goals that read the next inputs
+    std::vector<std::uint32_t> goal_outputs_;    // variables
     std::vector<std::uint64_t> moves_, replies_;
 };
 
