@@ -78,7 +78,17 @@ public:
             if (record) {
                 for (std::size_t j = 0; j < k; ++j) goal(j);  // one at a time: they share trap_levels_
             } else {
-                detail::for_each_index(k, goal);
+                // With at least as many goals as threads, the goals alone keep the threads busy:
+                // each goal runs on one thread, its sweeps as plain loops without atomics
+                // (gridworld_40 on 2 threads: solve 0.25 -> 0.20 s). Fewer goals share the
+                // threads through their sweeps.
+                const bool goal_per_thread = k >= static_cast<std::size_t>(detail::concurrency());
+                detail::for_each_index(k, [&](std::size_t j) {
+                    if (goal_per_thread)
+                        detail::serially([&] { goal(j); });
+                    else
+                        goal(j);
+                });
             }
             bit_set next = z;
             for (const bit_set& y : reach) next &= y;
