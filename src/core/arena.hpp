@@ -55,4 +55,18 @@ void for_each_index(std::size_t n, F&& f) {
     tbb::parallel_for(std::size_t{0}, n, f);
 }
 
+/// f(i) for every i in [0, n) as parallel tasks. When the tasks alone fill the threads, each
+/// runs on one thread with its loops plain: splitting them further, with atomics, only slows
+/// them down (gridworld_40's two goals on 2 threads: solve 0.25 -> 0.20 s).
+template <class F>
+void for_each_task(std::size_t n, F&& f) {
+    const bool tasks_fill_threads = n >= static_cast<std::size_t>(concurrency());
+    for_each_index(n, [&](std::size_t i) {
+        if (tasks_fill_threads)
+            serially([&] { f(i); });
+        else
+            f(i);
+    });
+}
+
 }  // namespace gr1x::detail

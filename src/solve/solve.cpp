@@ -78,17 +78,7 @@ public:
             if (record) {
                 for (std::size_t j = 0; j < k; ++j) goal(j);  // one at a time: they share trap_levels_
             } else {
-                // With at least as many goals as threads, the goals alone keep the threads busy:
-                // each goal runs on one thread, its sweeps as plain loops without atomics
-                // (gridworld_40 on 2 threads: solve 0.25 -> 0.20 s). Fewer goals share the
-                // threads through their sweeps.
-                const bool goal_per_thread = k >= static_cast<std::size_t>(detail::concurrency());
-                detail::for_each_index(k, [&](std::size_t j) {
-                    if (goal_per_thread)
-                        detail::serially([&] { goal(j); });
-                    else
-                        goal(j);
-                });
+                detail::for_each_task(k, goal);
             }
             bit_set next = z;
             for (const bit_set& y : reach) next &= y;
@@ -149,7 +139,7 @@ private:
             open -= y;
             if (open.empty()) break;  // every state of Z reaches the goal
             std::vector<bit_set> x(assumptions_.size());
-            detail::for_each_index(assumptions_.size(), [&](std::size_t a) {
+            detail::for_each_task(assumptions_.size(), [&](std::size_t a) {
                 std::vector<std::uint32_t> none;
                 x[a] = open;
                 x[a] -= traps[a].update(open, fresh, turned_good, good_choice, counter ? trap_levels_[a] : none, stats_);
