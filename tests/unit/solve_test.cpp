@@ -1,3 +1,4 @@
+#include "core/arena.hpp"
 #include "solve/attractor.hpp"
 #include "support/game_helpers.hpp"
 
@@ -8,6 +9,7 @@
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
 
+#include <atomic>
 #include <random>
 #include <string>
 #include <vector>
@@ -335,6 +337,28 @@ TEST_CASE("the assumption trap kept across rounds is the trap of each round", "[
                 open -= fresh;
                 turned_good = bit_set(g.num_choices());
                 detail::mark_good(g, fresh, good_choice, turned_good);
+            }
+        });
+    }
+}
+
+TEST_CASE("for_each_task runs each task with plain loops once the tasks fill the threads", "[solve]") {
+    for (unsigned threads : {1U, 2U}) {
+        detail::run_with(threads, false, [&] {
+            const auto cores = static_cast<std::size_t>(detail::concurrency());
+            for (std::size_t n : {std::size_t{1}, cores, cores + 3}) {
+                // Counted in the tasks, checked here: Catch2's assertions are not thread-safe.
+                std::vector<std::atomic<int>> runs(n);
+                std::atomic<int> serial{0}, nested_parallel{0};
+                detail::for_each_task(n, [&](std::size_t i) {
+                    ++runs[i];
+                    serial += detail::in_serial_run;
+                    nested_parallel += detail::in_serial_run && detail::concurrency() != 1;
+                });
+                for (const auto& r : runs) CHECK(r.load() == 1);
+                CHECK(serial.load() == (n >= cores ? static_cast<int>(n) : 0));
+                CHECK(nested_parallel.load() == 0);
+                CHECK_FALSE(detail::in_serial_run);
             }
         });
     }
