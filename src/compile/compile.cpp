@@ -117,7 +117,9 @@ private:
     }
 
     bool reads_next_input(const program& p) const {
-        return std::any_of(p.support.begin(), p.support.end(), [&](detail::slot_id v) { return v >= c_.n && c_.layout.variables[v - c_.n].owner == player::env; });
+        return std::any_of(p.support.begin(), p.support.end(), [&](detail::slot_id v) {
+            return v >= c_.n && c_.layout.variables[v - c_.n].owner == player::env;
+        });
     }
 
     // The next outputs the choice's goals still read: what each of its replies must load.
@@ -142,7 +144,7 @@ private:
     detail::evaluator eval_;
     std::vector<program> state_goals_, choice_goals_;
     std::vector<std::uint32_t> goals_per_move_;  // the state's goals that read the next inputs
-    std::vector<std::uint32_t> goal_outputs_;    // variables
+    std::vector<std::uint32_t> goal_outputs_;    // the outputs whose next values those goals read
     std::vector<std::uint64_t> moves_, replies_;
 };
 

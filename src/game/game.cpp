@@ -122,7 +122,8 @@ std::span<const reply_id> game::replies_by_target() const { return graph_.m_back
 
 std::size_t game::memory_bytes() const {
     auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-    std::size_t total = bytes(packed_states_) + bytes(choice_begin_) + bytes(owners_) + bytes(graph_.m_forward.m_rowstart) + bytes(graph_.m_forward.m_column) +
+    std::size_t total = bytes(packed_states_) + bytes(choice_begin_) + bytes(owners_) +
+                        bytes(graph_.m_forward.m_rowstart) + bytes(graph_.m_forward.m_column) +
                         bytes(graph_.m_backward.m_rowstart) + bytes(graph_.m_backward.m_column) +
                         bytes(graph_.m_backward.m_edge_properties) + bytes(initial_.states) + bytes(initial_.group_begin);
     for (const auto* goals : {&env_goals_, &sys_goals_})
