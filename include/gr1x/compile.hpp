@@ -32,8 +32,8 @@ struct compile_options {
     /// While the game has fewer edges than this, its states are expanded on the calling thread
     /// alone, without TBB (one thread does that for every game); 0 = use TBB from the start.
     std::uint64_t serial_below_edges = small_game_edges;
-    /// Leave out of the states the variables whose current value no formula reads (see
-    /// state_layout::stored), and merge the replies and moves that become equal. The verdict
+    /// Leave out of the states the variables whose current value no transition formula reads
+    /// (see state_layout::stored), and merge the replies and moves that become equal. The verdict
     /// and the winning status of every valuation are the same either way.
     bool drop_unread_variables = true;
     /// Called now and then from the calling thread while the game is built.
@@ -41,7 +41,10 @@ struct compile_options {
 };
 
 /// Builds the explicit game of `s`. A section without liveness lines gets the single goal
-/// `true`, as in slugs. Throws limit_error when a limit of `options` is reached.
+/// `true`, as in slugs. A liveness line over the current state alone that reads a variable no
+/// transition formula reads (nor a line over the whole step) is read on the next state of
+/// each step instead, which holds infinitely often on the same plays; stepper::satisfies reads
+/// it so too. Throws limit_error when a limit of `options` is reached.
 game compile(const spec& s, const compile_options& options = {});
 
 }  // namespace gr1x

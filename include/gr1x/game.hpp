@@ -52,9 +52,10 @@ struct state_layout {
     };
     std::vector<variable> variables;  ///< names, owners and domains, declaration order
     std::vector<field> fields;        ///< parallel to `variables`
-    /// Parallel to `variables`: false for a variable whose current value no formula reads. Such
-    /// a variable cannot influence the rest of the play, so game states leave it out (its
-    /// packed bits are 0); the moves that set it are still enumerated.
+    /// Parallel to `variables`: false for a variable whose current value no transition formula
+    /// reads (and no liveness line over the whole step). Such a variable cannot influence the
+    /// rest of the play, so game states leave it out (its packed bits are 0); the moves that set
+    /// it are still enumerated, and the goals that read it are read on the reply edges.
     std::vector<bool> stored;
     std::uint32_t words = 1;  ///< 64-bit words per state
 

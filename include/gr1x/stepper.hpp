@@ -43,7 +43,8 @@ public:
     std::vector<move> moves(std::span<const std::uint64_t> state);
 
     std::size_t goal_count(player p) const;
-    /// Whether the step from `from` to `to` satisfies goal `goal` of player `p`.
+    /// Whether the step from `from` to `to` satisfies goal `goal` of player `p`, as the compiled
+    /// game reads it (a line moved to the next state, see compile(), is read on `to`).
     bool satisfies(player p, std::size_t goal, std::span<const std::uint64_t> from, std::span<const std::uint64_t> to);
 
 private:

@@ -3,7 +3,7 @@
 // counterstrategy.
 //
 // Plays are walked with the stepper over full valuations (every variable, also those the
-// compiled game leaves out because no formula reads them), and each valuation is projected
+// compiled game leaves out because no transition formula reads them), and each valuation is projected
 // onto its game state to read the solver's counter data.
 
 #include "strategy/full_valuations.hpp"

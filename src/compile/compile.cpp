@@ -295,9 +295,13 @@ private:
                     const node_id t = insert(std::span(e.targets.data() + reply * w, w), e.target_hashes[reply]);
                     // Without the dropped variables, different replies can reach the same state.
                     if (dedupe) {
-                        if (last_serial_.size() <= t) last_serial_.resize(std::max<std::size_t>(t + 1, 2 * last_serial_.size()), 0);
-                        if (last_serial_[t] == serial_) continue;
+                        if (last_serial_.size() <= t) {
+                            last_serial_.resize(std::max<std::size_t>(t + 1, 2 * last_serial_.size()), 0);
+                            last_reply_.resize(last_serial_.size());
+                        }
+                        if (last_serial_[t] == serial_ && meets_goals_of(last_reply_[t], e.step_goal_bits, bit)) continue;
                         last_serial_[t] = serial_;
+                        last_reply_[t] = static_cast<std::uint32_t>(reply_targets_.size());
                     }
                     reply_targets_.push_back(t);
                     for (std::size_t g = 0; g < nbits; ++g) step_bits_[g].push_back(e.step_goal_bits[bit + g]);
@@ -316,23 +320,57 @@ private:
         report_progress(false);
     }
 
-    // Whether the replies just added from `begin` on reach the same states as an earlier choice
+    // Whether the reply whose step goal bits start at bits[from] meets the same goals as reply r
+    // kept. Only where goals read variables the states leave out can replies to one state differ.
+    bool meets_goals_of(std::size_t r, const std::vector<bool>& bits, std::size_t from) const {
+        if (!c_.replies_differ_in_goals) return true;
+        for (std::size_t g = 0; g < step_bits_.size(); ++g)
+            if (step_bits_[g][r] != bits[from + g]) return false;
+        return true;
+    }
+
+    // Whether the replies just added from `begin` on make the same edges as an earlier choice
     // of the state being merged: then the two moves are interchangeable. Choices are told apart
-    // by a hash of their sorted targets, checked exactly on a match.
+    // by a hash of their sorted edges (target, and a hash of the goal bits where they can
+    // differ), checked exactly on a match.
     bool same_as_earlier_choice(std::uint32_t first_choice, std::size_t begin) {
         if (first_choice + 1 == parts_.reply_begin.size()) choice_by_hash_.clear();
-        auto sorted_targets = [&](std::size_t from, std::size_t to, std::vector<node_id>& out) {
+        auto sorted_edges = [&](std::size_t from, std::size_t to, std::vector<reply_key>& out) {
             out.clear();
-            for (std::size_t r = from; r < to; ++r) out.push_back(reply_targets_[r]);
-            std::sort(out.begin(), out.end());
+            for (std::size_t r = from; r < to; ++r) out.push_back({reply_targets_[r], goal_hash(r), r});
+            std::sort(out.begin(), out.end(), [](const reply_key& a, const reply_key& b) {
+                return std::pair(a.target, a.goals) < std::pair(b.target, b.goals);
+            });
         };
-        sorted_targets(begin, reply_targets_.size(), sorted_);
+        sorted_edges(begin, reply_targets_.size(), sorted_);
         std::uint64_t h = sorted_.size();
-        for (node_id t : sorted_) h = (h ^ t) * 0x100000001b3ULL + 0x9e3779b97f4a7c15ULL;
+        for (const reply_key& k : sorted_) h = (((h ^ k.target) * 0x100000001b3ULL) ^ k.goals) * 0x100000001b3ULL + 0x9e3779b97f4a7c15ULL;
         auto [it, fresh] = choice_by_hash_.try_emplace(h, static_cast<std::uint32_t>(parts_.reply_begin.size() - 1));
         if (fresh) return false;
-        sorted_targets(parts_.reply_begin[it->second], parts_.reply_begin[it->second + 1], other_);
-        return other_ == sorted_;
+        sorted_edges(parts_.reply_begin[it->second], parts_.reply_begin[it->second + 1], other_);
+        return std::equal(sorted_.begin(), sorted_.end(), other_.begin(), other_.end(), [&](const reply_key& a, const reply_key& b) {
+            return a.target == b.target && same_goals(a.reply, b.reply);
+        });
+    }
+
+    struct reply_key {
+        node_id target;
+        std::uint64_t goals;  // goal_hash
+        std::size_t reply;
+    };
+
+    // A hash of the step goal bits of reply r kept, where replies can differ in them.
+    std::uint64_t goal_hash(std::size_t r) const {
+        std::uint64_t h = 0;
+        if (c_.replies_differ_in_goals)
+            for (const auto& bits : step_bits_) h = (h ^ bits[r]) * 0x100000001b3ULL + 0x9e3779b97f4a7c15ULL;
+        return h;
+    }
+
+    // Whether replies r1 and r2 kept meet the same goals.
+    bool same_goals(std::size_t r1, std::size_t r2) const {
+        if (!c_.replies_differ_in_goals) return true;
+        return std::all_of(step_bits_.begin(), step_bits_.end(), [&](const auto& bits) { return bits[r1] == bits[r2]; });
     }
 
     std::uint64_t edges_built() const { return reply_targets_.size() + parts_.reply_begin.size() - 1; }
@@ -418,6 +456,7 @@ private:
         detail::release(ring_);
         detail::release(frontier_);
         detail::release(last_serial_);
+        detail::release(last_reply_);
         detail::release(sorted_);
         detail::release(other_);
         detail::release(choice_by_hash_);
@@ -470,7 +509,8 @@ private:
     detail::chunked_vector<node_id> reply_targets_;  // per reply edge
     std::uint32_t serial_ = 0;               // numbers the choices, for reply deduplication
     std::vector<std::uint32_t> last_serial_;  // per state: the last choice that reached it
-    std::vector<node_id> sorted_, other_;     // scratch of same_as_earlier_choice
+    std::vector<std::uint32_t> last_reply_;   // per state: that choice's reply to it
+    std::vector<reply_key> sorted_, other_;   // scratch of same_as_earlier_choice
     std::unordered_map<std::uint64_t, std::uint32_t> choice_by_hash_;  // of the state being merged
     std::uint64_t expanded_ = 0;
     std::uint64_t memory_limit_ = 0;

@@ -1,5 +1,7 @@
 #include "compile/compiled_spec.hpp"
 
+#include <algorithm>
+
 namespace gr1x::detail {
 namespace {
 
@@ -15,6 +17,14 @@ goal_program classify(program code, std::uint32_t num_vars) {
     return g;
 }
 
+// The program read on the next state: each current slot v becomes n + v.
+program on_next_state(program p, std::uint32_t num_vars) {
+    for (instruction& in : p.code)
+        if (in.op == opcode::load) in.a += num_vars;
+    for (slot_id& slot : p.support) slot += num_vars;
+    return p;
+}
+
 }  // namespace
 
 compiled_spec::compiled_spec(const spec& s, bool drop_unread) : layout(s.variables), n(static_cast<std::uint32_t>(s.variables.size())) {
@@ -26,8 +36,8 @@ compiled_spec::compiled_spec(const spec& s, bool drop_unread) : layout(s.variabl
         for (std::uint32_t v : vars) slots.push_back(v + (next ? n : 0));
         return slots;
     };
-    // Slots that some transition or liveness formula reads; read[v] for a current slot v
-    // means the state must remember variable v.
+    // Slots that some transition formula reads, and the current slots of the goals over the
+    // whole step; read[v] for a current slot v means the state must remember variable v.
     std::vector<bool> read(2 * std::size_t{n}, false);
     auto note_reads = [&](const program& p) {
         for (slot_id slot : p.support) read[slot] = true;
@@ -46,18 +56,37 @@ compiled_spec::compiled_spec(const spec& s, bool drop_unread) : layout(s.variabl
     env_trans = solver(section::env_trans, slots_of(inputs, true), {});
     // Replies are enumerated once per move: what reads only the state is prepared per state.
     sys_trans = solver(section::sys_trans, slots_of(outputs, true), slots_of(inputs, true));
+    // A goal on the current state alone holds infinitely often on a play exactly when it holds
+    // infinitely often on the next state. So a goal that reads a variable which neither the
+    // transitions nor a goal over the whole step read now is moved to the next state, and the
+    // goals on next values of such variables are evaluated on each reply edge, from the step's
+    // values: the states need not hold those variables (patrol: the sensors its assumption
+    // reads). Strategies read the goals from here too (stepper), so they follow the same steps.
     const section liveness[2] = {section::env_liveness, section::sys_liveness};
     for (int p = 0; p < 2; ++p) {
         for (const conjunct& c : s[liveness[p]]) goals[p].push_back(classify(compile_formula(s.exprs, c.formula, n), n));
         if (goals[p].empty()) goals[p].push_back(classify(program{{{.value = 1}}, {}}, n));  // slugs' default `1`
-        for (const goal_program& g : goals[p]) {
-            note_reads(g.code);
-            // A goal on a next value is evaluated on the target state: that variable stays too.
-            for (slot_id slot : g.code.support)
-                if (slot >= n) read[slot - n] = true;
-            if (g.kind == goal_program::reads::step) step_goal_programs.push_back(g.code);
-        }
+        for (const goal_program& g : goals[p])
+            if (g.kind == goal_program::reads::step)
+                for (slot_id slot : g.code.support)
+                    if (slot < n) read[slot] = true;
     }
+    // Whether every variable the program reads (at `offset`: 0 current, n next) has its current value read.
+    auto reads_kept = [&](const program& code, std::uint32_t offset) {
+        return std::all_of(code.support.begin(), code.support.end(), [&](slot_id slot) { return read[slot - offset]; });
+    };
+    for (auto& player_goals : goals)
+        for (goal_program& g : player_goals) {
+            if (g.kind == goal_program::reads::source && !reads_kept(g.code, 0)) {
+                g.code = on_next_state(std::move(g.code), n);
+                g.kind = goal_program::reads::target;
+            }
+            if (g.kind == goal_program::reads::target && drop_unread && !reads_kept(g.code, n)) g.kind = goal_program::reads::step;
+            if (g.kind != goal_program::reads::step) continue;
+            step_goal_programs.push_back(g.code);
+            const auto next_begin = std::lower_bound(g.code.support.begin(), g.code.support.end(), n);
+            replies_differ_in_goals |= drop_unread && !std::all_of(next_begin, g.code.support.end(), [&](slot_id slot) { return read[slot - n]; });
+        }
     stored_mask.assign(layout.words, 0);
     for (std::uint32_t v = 0; v < n; ++v) {
         const bool keep = !drop_unread || read[v];

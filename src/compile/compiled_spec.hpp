@@ -35,8 +35,12 @@ struct compiled_spec {
     std::vector<std::uint64_t> stored_mask;  // per state word: the bits of stored variables
     bool drops_input = false;                // some input is not stored, so moves may coincide
     bool drops_output = false;               // some output is not stored
+    // Some goal evaluated on the reply edges reads a variable that is not stored: replies that
+    // reach the same state may then differ in their goal bits.
+    bool replies_differ_in_goals = false;
 
-    /// With `drop_unread`, variables whose current value no formula reads are not stored.
+    /// With `drop_unread`, variables whose current value no transition formula reads (nor a goal
+    /// over the whole step) are not stored.
     compiled_spec(const spec& s, bool drop_unread);
     compiled_spec(const compiled_spec&) = delete;  // the section solvers refer to `layout`
     compiled_spec& operator=(const compiled_spec&) = delete;

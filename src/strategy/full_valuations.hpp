@@ -1,7 +1,7 @@
 #pragma once
 // Walking plays over full valuations (gr1x::stepper) on top of a compiled game: strategy
 // extraction and failure explanations map each valuation to the game state it projects to
-// (the game leaves out the variables no formula reads) to read what the solver recorded.
+// (the game leaves out the variables no transition formula reads) to read what the solver recorded.
 
 #include "compile/state_table.hpp"
 

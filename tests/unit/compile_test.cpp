@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -241,8 +242,81 @@ b' <= b + 1 & b <= b' + 1
     CHECK(moves_of(*used, 2, 2) == expected);
 }
 
+namespace {
+
+// Both games have the same verdicts, and a full state wins exactly when its reduced
+// counterpart (the variables `left_out` at 0) does.
+void check_same_winners(const game& full, const game& reduced, const std::vector<std::uint32_t>& left_out) {
+    for (init_mode mode : {init_mode::ae, init_mode::all}) {
+        const solve_result a = solve(full, {.init = mode});
+        const solve_result b = solve(reduced, {.init = mode});
+        CHECK(a.realizable == b.realizable);
+        for (node_id s = 0; s < full.num_states(); ++s) {
+            std::vector<std::int64_t> v = values_of(full, s);
+            for (std::uint32_t var : left_out) v[var] = 0;
+            CHECK(a.winning.contains(s) == b.winning.contains(state_with(reduced, v)));
+        }
+    }
+}
+
+}  // namespace
+
+TEST_CASE("variables that only goals read are left out, their goals read on the reply edges", "[compile]") {
+    // `sensor` is read by the assumption alone and `wave` by a guarantee alone: both goals move
+    // to the next state (GF p = GF p') and are read on the reply edges, so the states hold `room`
+    // only. Moves and replies that reach the same states must then stay apart where they differ
+    // in their goals.
+    const std::string text = R"([INPUT]
+sensor
+[OUTPUT]
+room:0...2
+wave
+[SYS_INIT]
+room = 0
+[ENV_TRANS]
+room = 2 -> !sensor'
+[SYS_TRANS]
+room' = room + 1 | room' = 0
+[ENV_LIVENESS]
+!sensor
+[SYS_LIVENESS]
+room = 2
+wave
+)";
+    const game full = compile_text(text, input_format::structuredslugs, every_variable());
+    const game reduced = compile_text(text);
+    CHECK(reduced.layout().stored == std::vector<bool>{false, true, false});
+    REQUIRE(reduced.num_states() == 3);
+    const bit_set& assumption = reduced.goals(player::env)[0];
+    const bit_set& waving = reduced.goals(player::sys)[1];
+    for (node_id s = 0; s < reduced.num_states(); ++s) {
+        const bool last_room = reduced.value(s, 1) == 2;
+        // The moves sensor' = 0 and 1 reach the same rooms, and only sensor' = 0 meets the
+        // assumption; in room 2 the environment must choose sensor' = 0.
+        REQUIRE(reduced.choices(s).size() == (last_room ? 1U : 2U));
+        std::set<bool> assumed;
+        for (node_id c : reduced.choices(s)) {
+            const auto targets = reduced.replies(c);
+            // Each room is reached twice, once waving (meeting the guarantee) and once not.
+            CHECK(targets.size() == (last_room ? 2U : 4U));
+            std::map<node_id, std::set<bool>> waves;
+            std::set<bool> meets;
+            for (std::uint32_t k = 0; k < targets.size(); ++k) {
+                waves[targets[k]].insert(waving.contains(reduced.reply_edge(c, k)));
+                meets.insert(assumption.contains(reduced.reply_edge(c, k)));
+            }
+            for (const auto& [target, both] : waves) CHECK(both.size() == 2);
+            CHECK(meets.size() == 1);  // a move's replies all meet the assumption, or none does
+            assumed.insert(*meets.begin());
+        }
+        CHECK(assumed.size() == reduced.choices(s).size());
+    }
+    check_same_winners(full, reduced, {0, 2});
+}
+
 TEST_CASE("variables whose current value no formula reads are left out of the states", "[compile]") {
-    // `noise` (an input) and `log` (an output) are only ever set; `door` and `go` are read.
+    // `noise` (an input) and `log` (an output) are only ever set; `door` and `go` are read (by
+    // liveness lines over the whole step, which read their current values).
     const std::string text = R"([INPUT]
 door
 noise
@@ -253,9 +327,9 @@ log
 go' -> door'
 log' -> noise'
 [ENV_LIVENESS]
-door
+door & !door'
 [SYS_LIVENESS]
-go
+go & go'
 )";
     const game full = compile_text(text, input_format::structuredslugs, every_variable());
     const game reduced = compile_text(text);
@@ -271,15 +345,5 @@ go
             CHECK(std::set<node_id>(r.begin(), r.end()).size() == r.size());
         }
     }
-    for (init_mode mode : {init_mode::ae, init_mode::all}) {
-        const solve_result a = solve(full, {.init = mode});
-        const solve_result b = solve(reduced, {.init = mode});
-        CHECK(a.realizable == b.realizable);
-        // A full state wins exactly when its reduced counterpart does.
-        for (node_id s = 0; s < full.num_states(); ++s) {
-            std::vector<std::int64_t> v = values_of(full, s);
-            v[1] = v[3] = 0;
-            CHECK(a.winning.contains(s) == b.winning.contains(state_with(reduced, v)));
-        }
-    }
+    check_same_winners(full, reduced, {1, 3});
 }

@@ -111,12 +111,13 @@ TEST_CASE("every family member gets its designed verdict in every format", "[gen
     CHECK(spc_checked + spc_skipped == 2 * 14);
 }
 
-// (Not patrol's actions: they follow the sensors and no formula reads them, so the game leaves
-// them out of its states.)
+// (Not patrol's sensors and actions: no transition reads their current values, the actions
+// none at all and the sensors only the assumption, which the game reads on its reply edges, so
+// the game leaves them out of its states.)
 TEST_CASE("the families' games grow with their parameters", "[generate]") {
     const std::vector<std::pair<std::string, std::vector<parameters>>> growing = {
         {"gridworld", {{{"width", 3}}, {{"width", 4}}, {{"width", 4}, {"height", 5}}, {{"width", 4}, {"height", 5}, {"obstacles", 2}}}},
-        {"patrol", {{{"rooms", 4}}, {{"rooms", 6}}, {{"rooms", 6}, {"sensors", 3}}, {{"rooms", 8}, {"sensors", 3}}}},
+        {"patrol", {{{"rooms", 4}}, {{"rooms", 6}}, {{"rooms", 8}, {"sensors", 3}}}},
         {"firefighting", {{{"rooms", 4}}, {{"rooms", 6}}, {{"rooms", 8}}}},
         {"arbiter", {{{"clients", 2}}, {{"clients", 3}}, {{"clients", 4}}}},
         {"lift", {{{"floors", 2}}, {{"floors", 3}}, {{"floors", 4}}}},

@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <exception>
@@ -71,6 +72,45 @@ std::vector<bool> stored_variables(const state_layout& layout) {
     return std::vector<bool>(layout.stored.begin(), layout.stored.end());
 }
 
+// Marks the variables `id` reads, as current and as next values.
+void note_reads(const expr_store& exprs, expr_id id, std::vector<bool>& current, std::vector<bool>& next) {
+    const expr_node& e = exprs[id];
+    if (e.op == expr_op::variable) (e.next ? next : current)[e.var] = true;
+    if (e.op == expr_op::constant || e.op == expr_op::variable) return;
+    note_reads(exprs, e.lhs, current, next);
+    if (e.op != expr_op::negation) note_reads(exprs, e.rhs, current, next);
+}
+
+// The liveness lines the compiler moves to the next state: those that read only current values,
+// among them one that no transition and no liveness line over a whole step reads. GF p and
+// GF p' hold on the same infinite plays, so their bit on a step is their value at its target.
+// Per player: whether each goal moves.
+std::array<std::vector<bool>, 2> moved_goals(const spec& sp) {
+    const std::size_t n = sp.variables.size();
+    std::vector<bool> read(n, false), ignored(n, false);
+    for (section sec : {section::env_trans, section::sys_trans})
+        for (const conjunct& c : sp[sec]) note_reads(sp.exprs, c.formula, read, ignored);
+    const section liveness[2] = {section::env_liveness, section::sys_liveness};
+    std::array<std::vector<std::pair<std::vector<bool>, std::vector<bool>>>, 2> reads;
+    for (int p = 0; p < 2; ++p)
+        for (const conjunct& c : sp[liveness[p]]) {
+            std::vector<bool> current(n, false), next(n, false);
+            note_reads(sp.exprs, c.formula, current, next);
+            const bool step = std::count(current.begin(), current.end(), true) && std::count(next.begin(), next.end(), true);
+            if (step)
+                for (std::size_t v = 0; v < n; ++v) read[v] = read[v] || current[v];
+            reads[p].emplace_back(std::move(current), std::move(next));
+        }
+    std::array<std::vector<bool>, 2> moved;
+    for (int p = 0; p < 2; ++p)
+        for (const auto& [current, next] : reads[p]) {
+            bool unread = false;
+            for (std::size_t v = 0; v < n; ++v) unread = unread || (current[v] && !read[v]);
+            moved[p].push_back(std::count(next.begin(), next.end(), true) == 0 && unread);
+        }
+    return moved;
+}
+
 // The compile options of the other state representation (unread variables kept or dropped).
 compile_options other_representation(compile_options o) {
     o.drop_unread_variables = !o.drop_unread_variables;
@@ -82,7 +122,7 @@ class spec_checker {
 public:
     spec_checker(const random_spec& r, const spec& sp, const reference_solver& ref, const std::vector<bool>& reachable,
                  statistics& stats)
-        : r_(r), sp_(sp), ref_(ref), reachable_(reachable), stats_(stats) {}
+        : r_(r), sp_(sp), ref_(ref), reachable_(reachable), stats_(stats), moved_(moved_goals(sp)) {}
 
     std::vector<std::string> problems;
 
@@ -205,7 +245,9 @@ private:
             }
             for (const auto& m : ref_.moves(ref_of_[s])) {
                 reply_key key;
-                for (const auto& st : m.replies) key.emplace_back(project(st.target), st.env_goals, st.sys_goals);
+                for (const auto& st : m.replies)
+                    key.emplace_back(project(st.target), on_compiled_steps(0, st.env_goals, st.target),
+                                     on_compiled_steps(1, st.sys_goals, st.target));
                 wanted.push_back(std::move(key));
             }
             normalize(got);
@@ -217,6 +259,19 @@ private:
             }
         }
         return problems.empty();
+    }
+
+    // The goal bits of a reference step to `target` with the moved goals of player p (0 env,
+    // 1 sys) evaluated at the target instead.
+    std::uint64_t on_compiled_steps(int p, std::uint64_t bits, std::size_t target) const {
+        const auto& lines = sp_[p == 0 ? section::env_liveness : section::sys_liveness];
+        const std::vector<std::int64_t>& at = ref_.values(target);
+        for (std::size_t i = 0; i < lines.size(); ++i) {
+            if (!moved_[p][i]) continue;
+            const std::uint64_t bit = std::uint64_t{1} << i;
+            bits = reference_solver::evaluate(sp_.exprs, lines[i].formula, at, at) ? bits | bit : bits & ~bit;
+        }
+        return bits;
     }
 
     void solves(const game& g, bool all_solves) {
@@ -295,6 +350,7 @@ private:
     const reference_solver& ref_;
     const std::vector<bool>& reachable_;
     statistics& stats_;
+    std::array<std::vector<bool>, 2> moved_;  // per player, per goal: see moved_goals
     std::string label_;
     std::vector<bool> stored_;
     std::vector<std::size_t> ref_of_;  // compiled state -> the valuation it decodes to

@@ -205,7 +205,8 @@ TEST_CASE("four-byte counters: a choice with 70 001 replies", "[solve][wide]") {
     for (unsigned threads : {1U, 0U}) {
         const game waits = test::compile_text(spec_text(true, true));
         REQUIRE(detail::counter_bytes(waits) == 4);
-        CHECK(waits.num_states() == 2 * 70001 - 1);  // (70000, e) is unreachable: e' forbids the top
+        // Only the assumption reads e, on the reply edges: the states leave it out.
+        CHECK(waits.num_states() == 70001);
         const solve_result r = solve(waits, {.threads = threads, .serial_below_edges = 0, .stop_early = false});
         CHECK(r.realizable);
         CHECK(only_y3_loses(waits, r));

@@ -193,8 +193,9 @@ TEST_CASE("the request/grant strategy in every format", "[strategy][formats]") {
                             input_format::structuredslugs);
     const solved x = solve_spec(s, init_mode::all);
     const strategy m = extract_strategy(s, x.g, x.r, init_mode::all);
-    // Four initial nodes; from each, req' = 0 leads to (0,0) and req' = 1 to (1,1). The state
-    // (1,0) misses the goal, so it has rank 1: it reaches it in one step.
+    // Four initial nodes; from each, req' = 0 leads to (0,0) and req' = 1 to (1,1). No
+    // transition reads the current req or grant, so the goal is read on the next state (GF p =
+    // GF p'): every step meets it, and even (1,0), which misses it, has rank 0.
     CHECK(write(m, machine_format::aut) ==
           "State 0 with rank 0 -> <req:0, grant:0>\n\tWith successors : 0, 3\n"
           "State 1 with rank 0 -> <req:0, grant:1>\n\tWith successors : 0, 3\n"
@@ -211,7 +212,7 @@ TEST_CASE("the request/grant strategy in every format", "[strategy][formats]") {
     CHECK(contains(dot, "3 [label=\"3\\ngoal 0, rank 0\\nreq, grant\"];"));
     CHECK(contains(dot, "\"\" -> 0;"));
     CHECK(contains(dot, "3 -> 0;"));
-    CHECK(contains(dot, "2 [label=\"2\\ngoal 0, rank 1\\nreq\"];"));
+    CHECK(contains(dot, "2 [label=\"2\\ngoal 0, rank 0\\nreq\"];"));
     CHECK(contains(dot, "0 [label=\"0\\ngoal 0, rank 0\"];"));  // nothing true, no valuation line
     CHECK(m.nodes_before_reduction == 4);
     CHECK(verify(s, m, init_mode::all).correct);

@@ -27,7 +27,7 @@ void add_spec_options(CLI::App& command, std::string& spec_path, std::string& fo
 void common_options::add_to(CLI::App& command, bool json_result) {
     add_game_options(command);
     command.add_flag("--all-variables", all_variables,
-                     "keep in the game states also the variables whose current value no formula reads "
+                     "keep in the game states also the variables whose current value no transition formula reads "
                      "(a larger game, the same verdict)");
     if (json_result) command.add_flag("--json", json, "print the result as one JSON object");
     command.add_option("-o,--output", output, "write the result to this file (atomically) instead of stdout");
