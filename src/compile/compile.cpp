@@ -54,6 +54,79 @@ struct expansion {
     }
 };
 
+// Step goals are partially evaluated once per state, and again once per move where they read
+// the next inputs, so that each reply only evaluates what depends on the next outputs (often
+// nothing), loading only the outputs that those residuals read. The residuals are memoized by
+// the values they were specialized to: the states (and the moves) that agree on those values
+// share one, numbered here. The memo starts afresh once it holds too many; it only saves time
+// (networks.slugsin 34.8 -> 33.2 ms, fastslow_ICRA 39.9 -> 36.6).
+class goal_memo {
+public:
+    explicit goal_memo(const compiled_spec& c) : c_(c) {
+        for (const program& p : c.step_goal_programs) {
+            std::vector<detail::slot_id> current;
+            for (detail::slot_id v : p.support)
+                if (v < c.n) current.push_back(v);
+            keys_.emplace_back(current, c.layout);
+            by_state_.emplace_back(keys_.back().fits() ? keys_.back().bits() : 64);
+        }
+    }
+
+    /// Call before each state: ids handed out for earlier states may then lapse.
+    void start_state() {
+        if (residuals_.size() < max_residuals) return;
+        residuals_.clear();
+        for (detail::residual_cache& cache : by_state_) cache.clear();
+        by_move_.clear();
+    }
+
+    /// Goal g specialized to the current values in `slots`.
+    std::uint32_t for_state(std::uint32_t g, std::span<const interval> slots) {
+        const detail::key_layout& key = keys_[g];
+        if (!key.fits()) return add(detail::specialize(c_.step_goal_programs[g], slots));
+        std::uint32_t id = by_state_[g].find(key.key(slots));
+        if (id == detail::residual_cache::absent) {
+            id = add(detail::specialize(c_.step_goal_programs[g], slots));
+            by_state_[g].insert(key.key(slots), id);
+        }
+        return id;
+    }
+
+    /// Residual `id` of a state specialized to the next inputs in `slots`.
+    std::uint32_t for_move(std::uint32_t id, std::span<const interval> slots) {
+        std::uint64_t key = 0;
+        std::uint32_t bits = 0;
+        for (detail::slot_id v : residuals_[id].support) {
+            const state_layout::field& f = c_.layout.fields[v - c_.n];
+            if (c_.layout.variables[v - c_.n].owner != player::env) continue;
+            if (bits + f.width > 32) return add(detail::specialize(residuals_[id], slots));
+            key |= static_cast<std::uint64_t>(slots[v].low - f.low) << bits;
+            bits += f.width;
+        }
+        key |= std::uint64_t{id} << 32;
+        if (auto it = by_move_.find(key); it != by_move_.end()) return it->second;
+        const std::uint32_t move_id = add(detail::specialize(residuals_[id], slots));
+        by_move_.emplace(key, move_id);
+        return move_id;
+    }
+
+    const program& operator[](std::uint32_t id) const { return residuals_[id]; }
+
+private:
+    static constexpr std::size_t max_residuals = std::size_t{1} << 14;
+
+    std::uint32_t add(program&& p) {
+        residuals_.push_back(std::move(p));
+        return static_cast<std::uint32_t>(residuals_.size() - 1);
+    }
+
+    const compiled_spec& c_;
+    std::vector<detail::key_layout> keys_;            // per step goal: its current values
+    std::vector<detail::residual_cache> by_state_;    // per step goal
+    std::unordered_map<std::uint64_t, std::uint32_t> by_move_;  // (residual, next inputs) -> residual
+    std::vector<program> residuals_;
+};
+
 // Per-thread successor enumeration.
 class expander {
 public:
@@ -61,7 +134,8 @@ public:
         : c_(c),
           slots_(c.domains),
           env_ws_(c.env_trans->make_workspace()),
-          sys_ws_(c.sys_trans->make_workspace()) {}
+          sys_ws_(c.sys_trans->make_workspace()),
+          goals_(c) {}
 
     void expand(expansion& e) {
         const std::uint32_t w = c_.layout.words;
@@ -69,11 +143,13 @@ public:
             const std::span<const std::uint64_t> s(e.packed.data() + std::size_t{k} * w, w);
             c_.load(slots_, s, 0, c_.inputs);
             c_.load(slots_, s, 0, c_.outputs);
-            specialize_step_goals(state_goals_, c_.step_goal_programs);
+            goals_.start_state();
+            state_goals_.resize(c_.step_goal_programs.size());
+            for (std::uint32_t g = 0; g < state_goals_.size(); ++g) state_goals_[g] = goals_.for_state(g, slots_);
             choice_goals_ = state_goals_;
             goals_per_move_.clear();
             for (std::uint32_t g = 0; g < state_goals_.size(); ++g)
-                if (reads_next_input(state_goals_[g])) goals_per_move_.push_back(g);
+                if (reads_next_input(goals_[state_goals_[g]])) goals_per_move_.push_back(g);
             if (goals_per_move_.empty()) note_goal_outputs();
             moves_.clear();
             c_.env_trans->prepare(*env_ws_, slots_);
@@ -88,7 +164,7 @@ public:
                 const std::span<const std::uint64_t> x(moves_.data() + m, w);
                 if (load_moves) c_.load(slots_, x, c_.n, c_.inputs);
                 if (!goals_per_move_.empty()) {
-                    for (std::uint32_t g : goals_per_move_) choice_goals_[g] = detail::specialize(state_goals_[g], slots_);
+                    for (std::uint32_t g : goals_per_move_) choice_goals_[g] = goals_.for_move(state_goals_[g], slots_);
                     note_goal_outputs();
                 }
                 if (replies_per_move || m == 0) {
@@ -108,14 +184,6 @@ public:
     }
 
 private:
-    // Step goals are partially evaluated once per state, and again once per move where they
-    // read the next inputs, so that each reply only evaluates what depends on the next outputs
-    // (often nothing), loading only the outputs that those residuals read.
-    void specialize_step_goals(std::vector<program>& out, const std::vector<program>& from) {
-        out.resize(from.size());
-        for (std::size_t g = 0; g < from.size(); ++g) out[g] = detail::specialize(from[g], slots_);
-    }
-
     bool reads_next_input(const program& p) const {
         return std::any_of(p.support.begin(), p.support.end(), [&](detail::slot_id v) {
             return v >= c_.n && c_.layout.variables[v - c_.n].owner == player::env;
@@ -125,16 +193,18 @@ private:
     // The next outputs the choice's goals still read: what each of its replies must load.
     void note_goal_outputs() {
         goal_outputs_.clear();
-        for (const program& p : choice_goals_)
-            for (detail::slot_id v : p.support) goal_outputs_.push_back(v - c_.n);  // residuals read next outputs only
+        for (std::uint32_t id : choice_goals_)
+            for (detail::slot_id v : goals_[id].support) goal_outputs_.push_back(v - c_.n);  // residuals read next outputs only
         std::sort(goal_outputs_.begin(), goal_outputs_.end());
         goal_outputs_.erase(std::unique(goal_outputs_.begin(), goal_outputs_.end()), goal_outputs_.end());
     }
 
     void record_step_goals(expansion& e, std::span<const std::uint64_t> y) {
         c_.load(slots_, y, c_.n, goal_outputs_);
-        for (const program& p : choice_goals_)
+        for (std::uint32_t id : choice_goals_) {
+            const program& p = goals_[id];
             e.step_goal_bits.push_back(p.is_constant() ? p.is_constant(true) : eval_.evaluate(p, slots_) == detail::bool_true);
+        }
         c_.forget(slots_, c_.n, goal_outputs_);
     }
 
@@ -142,7 +212,8 @@ private:
     std::vector<interval> slots_;
     std::unique_ptr<section_solver::workspace> env_ws_, sys_ws_;
     detail::evaluator eval_;
-    std::vector<program> state_goals_, choice_goals_;
+    goal_memo goals_;
+    std::vector<std::uint32_t> state_goals_, choice_goals_;  // ids in goals_
     std::vector<std::uint32_t> goals_per_move_;  // the state's goals that read the next inputs
     std::vector<std::uint32_t> goal_outputs_;    // the outputs whose next values those goals read
     std::vector<std::uint64_t> moves_, replies_;
