@@ -6,7 +6,7 @@ set -euo pipefail
 dir=${1:?usage: bench/make_families.sh DIR [GR1X]}
 gr1x=${2:-build/release/tools/gr1x}
 mkdir -p "$dir"
-for w in 8 12 16 20 28 40; do "$gr1x" generate gridworld --width "$w" --height 5 --obstacles 2 -o "$dir/gridworld_$w.structuredslugs"; done
+for w in 8 12 16 20 28 40 56; do "$gr1x" generate gridworld --width "$w" --height 5 --obstacles 2 -o "$dir/gridworld_$w.structuredslugs"; done
 for r in 6 12 24 48 200 800; do "$gr1x" generate firefighting --rooms "$r" -o "$dir/firefighting_$r.structuredslugs"; done
 for r in 6 12 24; do "$gr1x" generate patrol --rooms "$r" -o "$dir/patrol_$r.structuredslugs"; done
 "$gr1x" generate patrol --rooms 16 --sensors 4 --actions 3 -o "$dir/patrol_48.structuredslugs"
