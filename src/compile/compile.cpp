@@ -82,31 +82,19 @@ public:
 
     /// Goal g specialized to the current values in `slots`.
     std::uint32_t for_state(std::uint32_t g, std::span<const interval> slots) {
-        const detail::key_layout& key = keys_[g];
-        if (!key.fits()) return add(detail::specialize(c_.step_goal_programs[g], slots));
-        std::uint32_t id = by_state_[g].find(key.key(slots));
-        if (id == detail::residual_cache::absent) {
-            id = add(detail::specialize(c_.step_goal_programs[g], slots));
-            by_state_[g].insert(key.key(slots), id);
-        }
-        return id;
+        return by_state_[g].find_or_make(keys_[g], slots, [&] { return add(detail::specialize(c_.step_goal_programs[g], slots)); });
     }
 
     /// Residual `id` of a state specialized to the next inputs in `slots`.
     std::uint32_t for_move(std::uint32_t id, std::span<const interval> slots) {
-        std::uint64_t key = 0;
-        std::uint32_t bits = 0;
-        for (detail::slot_id v : residuals_[id].support) {
-            const state_layout::field& f = c_.layout.fields[v - c_.n];
-            if (c_.layout.variables[v - c_.n].owner != player::env) continue;
-            if (bits + f.width > 32) return add(detail::specialize(residuals_[id], slots));
-            key |= static_cast<std::uint64_t>(slots[v].low - f.low) << bits;
-            bits += f.width;
-        }
-        key |= std::uint64_t{id} << 32;
-        if (auto it = by_move_.find(key); it != by_move_.end()) return it->second;
+        // A state's residuals read next values only.
+        const std::optional<std::uint64_t> key = detail::values_key(id, residuals_[id].support, slots, c_.layout, [&](detail::slot_id v) {
+            return c_.layout.variables[v - c_.n].owner == player::env;
+        });
+        if (!key) return add(detail::specialize(residuals_[id], slots));
+        if (auto it = by_move_.find(*key); it != by_move_.end()) return it->second;
         const std::uint32_t move_id = add(detail::specialize(residuals_[id], slots));
-        by_move_.emplace(key, move_id);
+        by_move_.emplace(*key, move_id);
         return move_id;
     }
 
@@ -145,11 +133,12 @@ public:
             c_.load(slots_, s, 0, c_.outputs);
             goals_.start_state();
             state_goals_.resize(c_.step_goal_programs.size());
-            for (std::uint32_t g = 0; g < state_goals_.size(); ++g) state_goals_[g] = goals_.for_state(g, slots_);
-            choice_goals_ = state_goals_;
             goals_per_move_.clear();
-            for (std::uint32_t g = 0; g < state_goals_.size(); ++g)
+            for (std::uint32_t g = 0; g < state_goals_.size(); ++g) {
+                state_goals_[g] = goals_.for_state(g, slots_);
                 if (reads_next_input(goals_[state_goals_[g]])) goals_per_move_.push_back(g);
+            }
+            choice_goals_ = state_goals_;
             if (goals_per_move_.empty()) note_goal_outputs();
             moves_.clear();
             c_.env_trans->prepare(*env_ws_, slots_);
@@ -415,7 +404,7 @@ private:
         };
         sorted_edges(begin, reply_targets_.size(), sorted_);
         std::uint64_t h = sorted_.size();
-        for (const reply_key& k : sorted_) h = (((h ^ k.target) * 0x100000001b3ULL) ^ k.goals) * 0x100000001b3ULL + 0x9e3779b97f4a7c15ULL;
+        for (const reply_key& k : sorted_) h = detail::mix(detail::mix(h, k.target), k.goals);
         auto [it, fresh] = choice_by_hash_.try_emplace(h, static_cast<std::uint32_t>(parts_.reply_begin.size() - 1));
         if (fresh) return false;
         sorted_edges(parts_.reply_begin[it->second], parts_.reply_begin[it->second + 1], other_);
@@ -434,7 +423,7 @@ private:
     std::uint64_t goal_hash(std::size_t r) const {
         std::uint64_t h = 0;
         if (c_.replies_differ_in_goals)
-            for (const auto& bits : step_bits_) h = (h ^ bits[r]) * 0x100000001b3ULL + 0x9e3779b97f4a7c15ULL;
+            for (const auto& bits : step_bits_) h = detail::mix(h, bits[r]);
         return h;
     }
 

@@ -21,7 +21,6 @@ constexpr std::uint32_t small_search_bits = 12;
 // The whole-answer cache must hit at least as often as it misses to stay on.
 constexpr std::size_t answer_trial = 4096;
 
-std::uint64_t mix(std::uint64_t h, std::uint64_t x) { return (h ^ x) * 0x100000001b3ULL + 0x9e3779b97f4a7c15ULL; }
 
 // Bit-parallel evaluation for search(): lane i of a table is the value of a program under the
 // assignment that gives vars[j] bit (k - 1 - j) of i (k = vars.size()), so the lanes run in the
@@ -197,15 +196,7 @@ std::unique_ptr<section_solver::workspace> section_solver::make_workspace() cons
 
 std::uint32_t section_solver::residual_of(workspace& ws, std::uint32_t c, std::span<const interval> slots) const {
     const conjunct_info& info = conjuncts_[c];
-    if (!info.key.fits()) return ws.intern(specialize(info.code, slots));
-    const std::uint64_t key = info.key.key(slots);
-    residual_cache& cache = ws.by_known_values[c];
-    std::uint32_t id = cache.find(key);
-    if (id == residual_cache::absent) {
-        id = ws.intern(specialize(info.code, slots));
-        cache.insert(key, id);
-    }
-    return id;
+    return ws.by_known_values[c].find_or_make(info.key, slots, [&] { return ws.intern(specialize(info.code, slots)); });
 }
 
 void section_solver::prepare(workspace& ws, std::span<const interval> slots) const {
@@ -228,19 +219,12 @@ void section_solver::prepare(workspace& ws, std::span<const interval> slots) con
 // The residual of residual `partial` once the late slots are known, keyed by both when the late
 // values it reads fit 32 bits.
 std::uint32_t section_solver::late_residual_of(workspace& ws, std::uint32_t partial, std::span<const interval> slots) const {
-    std::uint64_t key = 0;
-    std::uint32_t bits = 0;
-    for (slot_id s : ws.residuals[partial].support) {
-        if (free_index_of_slot_[s] >= 0) continue;
-        const state_layout::field& f = layout_.fields[s % num_vars_];
-        if (bits + f.width > 32) return ws.intern(specialize(ws.residuals[partial], slots));
-        key |= static_cast<std::uint64_t>(slots[s].low - f.low) << bits;
-        bits += f.width;
-    }
-    key |= std::uint64_t{partial} << 32;
-    if (auto it = ws.by_late_values.find(key); it != ws.by_late_values.end()) return it->second;
+    const std::optional<std::uint64_t> key = values_key(partial, ws.residuals[partial].support, slots, layout_,
+                                                        [&](slot_id s) { return free_index_of_slot_[s] < 0; });
+    if (!key) return ws.intern(specialize(ws.residuals[partial], slots));
+    if (auto it = ws.by_late_values.find(*key); it != ws.by_late_values.end()) return it->second;
     const std::uint32_t id = ws.intern(specialize(ws.residuals[partial], slots));
-    ws.by_late_values.emplace(key, id);
+    ws.by_late_values.emplace(*key, id);
     return id;
 }
 

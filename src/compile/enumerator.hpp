@@ -19,11 +19,33 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <unordered_map>
 #include <vector>
 
 namespace gr1x::detail {
+
+/// Folds x into the hash h (the memo tables' hash step).
+inline std::uint64_t mix(std::uint64_t h, std::uint64_t x) { return (h ^ x) * 0x100000001b3ULL + 0x9e3779b97f4a7c15ULL; }
+
+/// A memo key for residual `id` specialized to the values, in `slots`, of the slots of
+/// `support` that `known` accepts: those values packed into the low 32 bits (each as value -
+/// low), `id` above them; nullopt when the values need more than 32 bits.
+template <class Known>
+std::optional<std::uint64_t> values_key(std::uint32_t id, const std::vector<slot_id>& support, std::span<const interval> slots,
+                                        const state_layout& layout, Known&& known) {
+    std::uint64_t key = 0;
+    std::uint32_t bits = 0;
+    for (slot_id s : support) {
+        if (!known(s)) continue;
+        const state_layout::field& f = layout.fields[s % layout.variables.size()];
+        if (bits + f.width > 32) return std::nullopt;
+        key |= static_cast<std::uint64_t>(slots[s].low - f.low) << bits;
+        bits += f.width;
+    }
+    return key | std::uint64_t{id} << 32;
+}
 
 /// Packs the values of some slots into one number, each as (value - low) at its own shift.
 class key_layout {
@@ -57,6 +79,20 @@ public:
     std::uint32_t find(std::uint64_t key) const;
     void insert(std::uint64_t key, std::uint32_t id);
     void clear();
+
+    /// The id stored for the known values `layout` packs from `slots`, made by make() and
+    /// stored when absent; make() alone where the values do not fit a key.
+    template <class Make>
+    std::uint32_t find_or_make(const key_layout& layout, std::span<const interval> slots, Make&& make) {
+        if (!layout.fits()) return make();
+        const std::uint64_t key = layout.key(slots);
+        std::uint32_t id = find(key);
+        if (id == absent) {
+            id = make();
+            insert(key, id);
+        }
+        return id;
+    }
 
 private:
     static constexpr std::uint32_t max_table_bits = 12;
