@@ -20,6 +20,10 @@ constexpr std::size_t max_cached_words = std::size_t{1} << 16;
 constexpr std::uint32_t small_search_bits = 12;
 // The whole-answer cache must hit at least as often as it misses to stay on.
 constexpr std::size_t answer_trial = 4096;
+// filter_early() takes a group's early solutions when there are at most this many, and it
+// must be usable at least as often as not, over this many tries, to stay on.
+constexpr std::size_t max_filtered_solutions = 64;
+constexpr std::size_t filter_trial = 4096;
 
 
 // Bit-parallel evaluation for search(): lane i of a table is the value of a program under the
@@ -144,6 +148,12 @@ std::uint32_t section_solver::workspace::intern(program&& p) {
     return it->second;
 }
 
+bool section_solver::workspace::note_filtering(bool used) {
+    ++(used ? filter_uses : filter_misses);
+    if (filter_uses + filter_misses == filter_trial && filter_uses < filter_misses) filter_on = false;
+    return used;
+}
+
 void section_solver::workspace::trim() {
     if (residuals.size() < max_residuals && by_late_values.size() < max_residuals &&
         component_solutions.words() + answers.words() < max_cached_words)
@@ -191,6 +201,7 @@ std::unique_ptr<section_solver::workspace> section_solver::make_workspace() cons
     ws->domain_values.resize(free_slots_.size());
     ws->slot_holder.assign(2 * std::size_t{num_vars_}, -1);
     ws->slot_read.assign(2 * std::size_t{num_vars_}, 0);
+    ws->early_group_of_slot.assign(2 * std::size_t{num_vars_}, -1);
     return ws;
 }
 
@@ -214,6 +225,7 @@ void section_solver::prepare(workspace& ws, std::span<const interval> slots) con
     };
     specialize_all(early_, ws.early_active);
     specialize_all(late_, ws.late_partial);
+    ws.early_groups_known = false;
 }
 
 // The residual of residual `partial` once the late slots are known, keyed by both when the late
@@ -468,14 +480,97 @@ std::span<const std::uint64_t> section_solver::solutions_of(workspace& ws, std::
     return ws.component_solutions.insert(ids, result);
 }
 
+// The groups of the early residuals and per slot the group that may be filtered there (see
+// filter_early): one with few bits in all, so that search() lists its solutions directly.
+void section_solver::find_early_groups(workspace& ws) const {
+    for (const std::vector<slot_id>& group_slots : ws.early_group_slots)
+        for (slot_id s : group_slots) ws.early_group_of_slot[s] = -1;
+    group(ws, ws.early_active, ws.early_groups);
+    ws.early_group_slots.resize(ws.early_groups.size());
+    for (std::size_t g = 0; g < ws.early_groups.size(); ++g) {
+        std::vector<slot_id>& group_slots = ws.early_group_slots[g];
+        group_slots.clear();
+        for (std::uint32_t r : ws.early_groups[g])
+            group_slots.insert(group_slots.end(), ws.residuals[r].support.begin(), ws.residuals[r].support.end());
+        std::sort(group_slots.begin(), group_slots.end());
+        group_slots.erase(std::unique(group_slots.begin(), group_slots.end()), group_slots.end());
+        std::uint32_t bits = 0;
+        for (slot_id s : group_slots) bits += layout_.fields[s % num_vars_].width;
+        if (bits <= small_search_bits)
+            for (slot_id s : group_slots) ws.early_group_of_slot[s] = static_cast<std::int32_t>(g);
+    }
+    ws.early_groups_known = true;
+    ws.early_parts_known = false;
+}
+
+// The solutions as the early residuals' solutions that the late residuals accept, where each
+// late residual reads the slots of one small group of the early residuals, and that group has
+// few solutions: adding the residual to the group changes neither the groups nor the order in
+// which search() lists the group's solutions, so the answer is the one solve() would search
+// for, and filtering a state's few early solutions, found once, costs less than searching anew
+// for each move (gridworld: x' and y' within one step of x and y, 5 solutions, against the
+// obstacles' next positions). False, having added nothing, where that does not hold.
+bool section_solver::filter_early(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const {
+    if (!ws.early_groups_known) find_early_groups(ws);
+    ws.late_groups.clear();
+    for (std::uint32_t r : ws.late_active) {
+        const std::vector<slot_id>& support = ws.residuals[r].support;
+        const std::int32_t g = ws.early_group_of_slot[support.front()];
+        const bool in_one_group =
+            g >= 0 && std::all_of(support.begin(), support.end(), [&](slot_id s) { return ws.early_group_of_slot[s] == g; });
+        if (!in_one_group) return ws.note_filtering(false);
+        ws.late_groups.push_back(g);
+    }
+    if (!ws.early_parts_known) {
+        ws.early_parts.clear();
+        ws.early_solvable = collect_parts(ws, slots, ws.early_active, free_slots_, ws.early_groups, ws.early_parts);
+        ws.early_parts_known = true;
+    }
+    if (!ws.early_solvable) return ws.note_filtering(true);
+    const std::uint32_t w = layout_.words;
+    for (std::int32_t g : ws.late_groups)
+        if (ws.early_parts[static_cast<std::size_t>(g)].size() > max_filtered_solutions * w) return ws.note_filtering(false);
+    ws.note_filtering(true);
+    ws.parts.assign(ws.early_parts.begin(), ws.early_parts.end());
+    ws.filtered.resize(std::max(ws.filtered.size(), ws.early_groups.size()));
+    for (std::size_t g = 0; g < ws.early_groups.size(); ++g) {
+        if (std::find(ws.late_groups.begin(), ws.late_groups.end(), static_cast<std::int32_t>(g)) == ws.late_groups.end()) continue;
+        std::vector<std::uint64_t>& kept = ws.filtered[g];
+        kept.clear();
+        const std::vector<slot_id>& group_slots = ws.early_group_slots[g];
+        ws.saved.clear();
+        for (slot_id s : group_slots) ws.saved.push_back(slots[s]);
+        for (std::size_t at = 0; at < ws.early_parts[g].size(); at += w) {
+            const std::span<const std::uint64_t> solution = ws.early_parts[g].subspan(at, w);
+            for (slot_id s : group_slots) {
+                const std::int64_t value = layout_.value(solution, s % num_vars_);
+                slots[s] = {value, value};
+            }
+            bool accepted = true;
+            for (std::size_t k = 0; k < ws.late_active.size() && accepted; ++k)
+                accepted = ws.late_groups[k] != static_cast<std::int32_t>(g) ||
+                           ws.eval.evaluate(ws.residuals[ws.late_active[k]], slots) == bool_true;
+            if (accepted) kept.insert(kept.end(), solution.begin(), solution.end());
+        }
+        for (std::size_t k = 0; k < group_slots.size(); ++k) slots[group_slots[k]] = ws.saved[k];
+        if (kept.empty()) return true;
+        ws.parts[g] = kept;
+    }
+    const std::vector<std::uint64_t> nothing(w, 0);
+    append_product(ws.parts, nothing, out);
+    return true;
+}
+
 void section_solver::solve(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const {
     if (ws.early_false) return;
-    ws.active.assign(ws.early_active.begin(), ws.early_active.end());
+    ws.late_active.clear();
     for (std::uint32_t partial : ws.late_partial) {
         const std::uint32_t r = late_residual_of(ws, partial, slots);
         if (r == residual_false) return;
-        if (r != residual_true) ws.active.push_back(r);
+        if (r != residual_true) ws.late_active.push_back(r);
     }
+    ws.active.assign(ws.early_active.begin(), ws.early_active.end());
+    ws.active.insert(ws.active.end(), ws.late_active.begin(), ws.late_active.end());
     std::sort(ws.active.begin(), ws.active.end());
     ws.active.erase(std::unique(ws.active.begin(), ws.active.end()), ws.active.end());
     // The residuals determine the answer; many calls meet the same ones.
@@ -488,7 +583,8 @@ void section_solver::solve(workspace& ws, std::span<interval> slots, std::vector
     }
     const std::size_t first = out.size();
     ws.parts.clear();
-    if (collect_parts(ws, slots, ws.active, free_slots_, ws.groups, ws.parts)) {
+    const bool filtered = ws.filter_on && filter_early(ws, slots, out);
+    if (!filtered && collect_parts(ws, slots, ws.active, free_slots_, ws.groups, ws.parts)) {
         const std::vector<std::uint64_t> nothing(layout_.words, 0);
         append_product(ws.parts, nothing, out);
     }

@@ -10,7 +10,9 @@
 // and those values, so that states whose residuals coincide share the work. The answer for a
 // set of residuals is cached. Otherwise the residuals fall apart into groups that share no
 // free slot; each group is solved separately and memoized (see solutions_of), and the
-// solutions are the product of the groups' solutions.
+// solutions are the product of the groups' solutions. Where each late residual reads the free
+// slots of one small group of the early residuals, solve() filters that group's solutions,
+// found once per prepare(), instead (see filter_early).
 
 #include "compile/program.hpp"
 #include "compile/words_by_ids.hpp"
@@ -138,12 +140,29 @@ public:
         // Residual ids by (partial residual id, packed late values).
         std::unordered_map<std::uint64_t, std::uint32_t> by_late_values;
 
+        // The groups of the early residuals alone, for solve() to filter (filter_early), found
+        // on first use after prepare(): per slot the group that may be filtered there (-1:
+        // none), and, once a move needs them, the groups' solutions and the slots' values that
+        // nothing reads.
+        bool early_groups_known = false, early_parts_known = false, early_solvable = false;
+        std::vector<std::vector<std::uint32_t>> early_groups;
+        std::vector<std::vector<slot_id>> early_group_slots;
+        std::vector<std::int32_t> early_group_of_slot;
+        std::vector<std::span<const std::uint64_t>> early_parts;
+        // Filtering stays on when it was usable at least as often as not in its trial.
+        std::size_t filter_uses = 0, filter_misses = 0;
+        bool filter_on = true;
+        bool note_filtering(bool used);
+
         // Scratch reused across calls.
-        std::vector<std::uint32_t> active;
+        std::vector<std::uint32_t> active, late_active;
         std::vector<std::int32_t> slot_holder;  // per slot, -1 between uses of group()
         std::vector<std::uint8_t> slot_read;    // per slot, 0 between uses of collect_parts()
         std::vector<std::vector<std::uint32_t>> groups;
         std::vector<std::span<const std::uint64_t>> parts;
+        std::vector<std::int32_t> late_groups;
+        std::vector<interval> saved;
+        std::vector<std::vector<std::uint64_t>> filtered;  // per early group
     };
     std::unique_ptr<workspace> make_workspace() const;
 
@@ -177,6 +196,8 @@ private:
     bool collect_parts(workspace& ws, std::span<interval> slots, const std::vector<std::uint32_t>& ids,
                        const std::vector<slot_id>& in_play, std::vector<std::vector<std::uint32_t>>& groups,
                        std::vector<std::span<const std::uint64_t>>& parts) const;
+    bool filter_early(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const;
+    void find_early_groups(workspace& ws) const;
     void append_product(std::span<const std::span<const std::uint64_t>> parts, std::span<const std::uint64_t> prefix,
                         std::vector<std::uint64_t>& out) const;
     std::span<const std::uint64_t> all_values(workspace& ws, std::uint32_t free_index) const;

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <set>
@@ -240,6 +241,58 @@ b' <= b + 1 & b <= b' + 1
     const std::vector<std::uint64_t> expected = moves_of(*fresh, 2, 2);
     CHECK(expected.size() == 9 * c.layout.words);
     CHECK(moves_of(*used, 2, 2) == expected);
+}
+
+TEST_CASE("replies that the next inputs narrow are those of a search, in its order", "[compile]") {
+    // The robot steps within its grid; an obstacle's next cell is a next input. Where the step
+    // rule ties x' and y' into one group, the enumerator filters the state's few steps by the
+    // obstacle instead of searching for each move; where it does not, the obstacle joins two
+    // groups and only a search will do. Either way the replies must be the valuations that
+    // satisfy SYS_TRANS, in the order of a search: x' slowest, ascending.
+    const bool tied = GENERATE(true, false);
+    const spec s = gr1x::test::parse_ok(std::string(R"([INPUT]
+ob:0...5
+[OUTPUT]
+x:0...5
+y:0...2
+[SYS_TRANS]
+x' <= x + 1 & x <= x' + 1 & y' <= y + 1 & y <= y' + 1
+!(y' = 1 & x' = ob')
+)") + (tied ? "x' = x | y' = y\n" : ""),
+                                        input_format::structuredslugs);
+    const detail::compiled_spec c(s, false);
+    const auto ws = c.sys_trans->make_workspace();
+    std::vector<detail::interval> slots = c.domains;
+    for (std::int64_t x = 0; x <= 5; ++x)
+        for (std::int64_t y = 0; y <= 2; ++y) {
+            std::vector<std::uint64_t> state(c.layout.words, 0);
+            c.layout.store(state, 1, x);
+            c.layout.store(state, 2, y);
+            c.load(slots, state, 0, c.inputs);
+            c.load(slots, state, 0, c.outputs);
+            c.sys_trans->prepare(*ws, slots);
+            for (std::int64_t ob = 0; ob <= 5; ++ob) {
+                std::vector<std::uint64_t> move(c.layout.words, 0), replies;
+                c.layout.store(move, 0, ob);
+                c.load(slots, move, c.n, c.inputs);
+                c.sys_trans->solve(*ws, slots, replies);
+                c.forget(slots, c.n, c.inputs);
+                std::vector<std::pair<std::int64_t, std::int64_t>> found, expected;
+                for (std::size_t at = 0; at < replies.size(); at += c.layout.words) {
+                    const std::span<const std::uint64_t> reply(replies.data() + at, c.layout.words);
+                    found.emplace_back(c.layout.value(reply, 1), c.layout.value(reply, 2));
+                }
+                for (std::int64_t x2 = 0; x2 <= 5; ++x2)
+                    for (std::int64_t y2 = 0; y2 <= 2; ++y2)
+                        if (std::abs(x2 - x) <= 1 && std::abs(y2 - y) <= 1 && !(y2 == 1 && x2 == ob) && (!tied || x2 == x || y2 == y))
+                            expected.emplace_back(x2, y2);
+                INFO("x " << x << ", y " << y << ", ob' " << ob);
+                CHECK(found == expected);
+            }
+        }
+    // The two ways were taken (the replies memo is off for lack of hits only after many calls).
+    CHECK((ws->filter_uses > 0) == tied);
+    CHECK((ws->filter_misses > 0) != tied);
 }
 
 namespace {
