@@ -5,6 +5,7 @@
 /// environment, initial condition, safety (deadlock) or liveness (livelock), with the
 /// sentences to blame, a minimal core of them, and an explanation a person can follow.
 
+#include <gr1x/compile.hpp>
 #include <gr1x/diagnostic.hpp>
 #include <gr1x/solve.hpp>
 #include <gr1x/spec.hpp>
@@ -82,6 +83,10 @@ struct analyze_options {
     bool cores = true;          ///< compute a minimal core per unrealizable/unsatisfiable system finding
     bool explanations = true;   ///< compute the deadlock play / livelock trap
     std::uint64_t max_states = 0;  ///< per game built (0 = no limit); throws limit_error beyond
+    /// Per game built and solved, as compile_options::max_memory_bytes and
+    /// solve_options::max_memory_bytes (0 = three quarters of the physical memory).
+    std::uint64_t max_memory_bytes = 0;
+    bool drop_unread_variables = true;  ///< as compile_options::drop_unread_variables
 };
 
 struct analysis {
@@ -126,7 +131,8 @@ std::vector<conjunct_ref> minimal_core(const spec& s, const std::vector<conjunct
 /// Livelock: the trap is the first non-trivial strongly connected part of the counterstrategy
 /// that a breadth-first search from its initial nodes meets; in `recurring_inputs` the outputs
 /// are at their lowest values.
-explanation explain_system_failure(const spec& s, init_mode mode);
+/// The game is built with `options`, whose threads and memory limit also serve the solve.
+explanation explain_system_failure(const spec& s, init_mode mode, const compile_options& options = {});
 
 /// Why a move is impossible: a minimal set of the conjuncts of `sec` (by deletion, in index
 /// order; the other sections stay whole) under which it still is. SYS_TRANS: the environment's

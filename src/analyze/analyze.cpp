@@ -174,16 +174,26 @@ public:
     }
 
 private:
+    compile_options building() const {
+        return {.max_states = o_.max_states,
+                .max_memory_bytes = o_.max_memory_bytes,
+                .threads = o_.threads,
+                .drop_unread_variables = o_.drop_unread_variables};
+    }
+    solve_options solving(init_mode mode, bool complete) const {
+        return {.init = mode,
+                .threads = o_.threads,
+                .stop_early = !complete,
+                .record_ranks = false,
+                .max_memory_bytes = o_.max_memory_bytes};
+    }
     game build(const spec& s) {
-        compile_options c;
-        c.max_states = o_.max_states;
-        c.threads = o_.threads;
         ++a_.games_solved;
-        return compile(s, c);
+        return compile(s, building());
     }
     solve_result solve_spec(const spec& s, init_mode mode, bool complete = false) {
         const game g = build(s);
-        return solve(g, {.init = mode, .threads = o_.threads, .stop_early = !complete, .record_ranks = false});
+        return solve(g, solving(mode, complete));
     }
 
     // The conjuncts of the given sections, in spec order.
@@ -229,7 +239,7 @@ private:
         }
         if (o_.explanations && who == player::sys &&
             (code == finding_code::safety_unrealizable || code == finding_code::goal_unrealizable))
-            f.explanation = explain_system_failure(s_, o_.init);
+            f.explanation = explain_system_failure(s_, o_.init, building());
         a_.findings.push_back(std::move(f));
     }
 
@@ -254,7 +264,7 @@ private:
     // No initial state is winning: the environment wins wherever the robot may start.
     bool loses_everywhere(const spec& x) {
         const game g = build(x);
-        const solve_result r = solve(g, {.init = o_.init, .threads = o_.threads, .stop_early = false, .record_ranks = false});
+        const solve_result r = solve(g, solving(o_.init, true));
         return std::none_of(g.initial().states.begin(), g.initial().states.end(), [&](node_id n) { return r.winning.contains(n); });
     }
 
@@ -271,8 +281,10 @@ private:
 
     void check_trivial() {
         const game g = build(s_);
-        const solve_result r = solve(g, {.init = o_.init, .threads = o_.threads, .stop_early = false});
-        const strategy m = extract_strategy(s_, g, r, o_.init);
+        solve_options ranked = solving(o_.init, true);
+        ranked.record_ranks = true;
+        const solve_result r = solve(g, ranked);
+        const strategy m = extract_strategy(s_, g, r, o_.init, o_.max_memory_bytes);
         a_.trivial = std::none_of(m.nodes.begin(), m.nodes.end(), [](const strategy::node& n) { return !n.successors.empty(); });
         if (a_.trivial)
             add(finding_code::trivial_strategy, player::env, std::nullopt, finding_method::paper,
@@ -412,7 +424,7 @@ private:
 
     bool some_initial_state_wins(const spec& s) {
         const game g = build(s);
-        const solve_result r = solve(g, {.init = init_mode::all, .threads = o_.threads, .stop_early = false, .record_ranks = false});
+        const solve_result r = solve(g, solving(init_mode::all, true));
         return std::any_of(g.initial().states.begin(), g.initial().states.end(), [&](node_id n) { return r.winning.contains(n); });
     }
 

@@ -201,9 +201,13 @@ std::vector<conjunct_ref> blocking_conjuncts(const spec& s, section sec, const v
     return out;
 }
 
-explanation explain_system_failure(const spec& s, init_mode mode) {
-    const game g = compile(s);
-    const solve_result solved = solve(g, {.init = mode, .stop_early = false, .record_counter_data = true});
+explanation explain_system_failure(const spec& s, init_mode mode, const compile_options& options) {
+    const game g = compile(s, options);
+    const solve_result solved = solve(g, {.init = mode,
+                                          .threads = options.threads,
+                                          .stop_early = false,
+                                          .record_counter_data = true,
+                                          .max_memory_bytes = options.max_memory_bytes});
     explanation out;
     if (solved.realizable) return out;
     if (!explain_deadlock(s, g, solved.counter, mode, out)) explain_livelock(s, g, solved, mode, out);

@@ -268,3 +268,19 @@ TEST_CASE("analyze explains the paper's Example 2 and Listing 2", "[cli][analyze
     CHECK(ok.exit_code == 10);
     CHECK(first_line(ok.out) == "SYNTHESIZABLE");
 }
+
+TEST_CASE("analyze keeps to --max-memory in the games it builds beside the spec's own", "[cli][analyze]") {
+    // The spec's game is 2 edges; the environment's part alone leaves y free, and since the
+    // assumption reads y that game has 1 024 states of 1 024 replies each (about 30 MiB).
+    const std::string spec = write_temp("free_output.structuredslugs",
+                                        "[INPUT]\na\n[OUTPUT]\ny:0...1023\n[ENV_TRANS]\na' -> y < 5\n"
+                                        "[SYS_INIT]\ny = 0\n[SYS_TRANS]\ny' = 0\n");
+    CHECK(run_process(gr1x_cli + " check --max-memory 8 " + spec).exit_code == 10);
+    const auto limited = run_process(gr1x_cli + " analyze --max-memory 8 " + spec);
+    CHECK(limited.exit_code == 3);
+    CHECK(limited.out.empty());
+    CHECK(limited.err.find("memory limit reached: the game would need more than 8 MiB") != std::string::npos);
+    const auto roomy = run_process(gr1x_cli + " analyze --max-memory 512 " + spec);
+    CHECK(roomy.exit_code == 10);
+    CHECK(first_line(roomy.out) == "SYNTHESIZABLE");
+}

@@ -84,7 +84,9 @@ int run_analyze(const analyze_command_options& o) {
                                              .threads = o.threads,
                                              .cores = !o.no_core,
                                              .explanations = !o.no_explanation,
-                                             .max_states = o.max_states});
+                                             .max_states = o.max_states,
+                                             .max_memory_bytes = o.max_memory_mib << 20,
+                                             .drop_unread_variables = !o.all_variables});
     std::string result;
     if (o.json) {
         json findings = json::array();
