@@ -509,8 +509,9 @@ void section_solver::find_early_groups(workspace& ws) const {
 // which search() lists the group's solutions, so the answer is the one solve() would search
 // for, and filtering a state's few early solutions, found once, costs less than searching anew
 // for each move (gridworld: x' and y' within one step of x and y, 5 solutions, against the
-// obstacles' next positions). False, having added nothing, where that does not hold.
-bool section_solver::filter_early(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const {
+// obstacles' next positions). Otherwise false, leaving ws.parts as it was; when true,
+// `solvable` says whether there are solutions, and then ws.parts holds their parts.
+bool section_solver::filter_early(workspace& ws, std::span<interval> slots, bool& solvable) const {
     if (!ws.early_groups_known) find_early_groups(ws);
     ws.late_groups.clear();
     for (std::uint32_t r : ws.late_active) {
@@ -526,7 +527,8 @@ bool section_solver::filter_early(workspace& ws, std::span<interval> slots, std:
         ws.early_solvable = collect_parts(ws, slots, ws.early_active, free_slots_, ws.early_groups, ws.early_parts);
         ws.early_parts_known = true;
     }
-    if (!ws.early_solvable) return ws.note_filtering(true);
+    solvable = ws.early_solvable;
+    if (!solvable) return ws.note_filtering(true);
     const std::uint32_t w = layout_.words;
     for (std::int32_t g : ws.late_groups)
         if (ws.early_parts[static_cast<std::size_t>(g)].size() > max_filtered_solutions * w) return ws.note_filtering(false);
@@ -553,11 +555,10 @@ bool section_solver::filter_early(workspace& ws, std::span<interval> slots, std:
             if (accepted) kept.insert(kept.end(), solution.begin(), solution.end());
         }
         for (std::size_t k = 0; k < group_slots.size(); ++k) slots[group_slots[k]] = ws.saved[k];
-        if (kept.empty()) return true;
+        solvable = !kept.empty();
+        if (!solvable) return true;
         ws.parts[g] = kept;
     }
-    const std::vector<std::uint64_t> nothing(w, 0);
-    append_product(ws.parts, nothing, out);
     return true;
 }
 
@@ -583,8 +584,10 @@ void section_solver::solve(workspace& ws, std::span<interval> slots, std::vector
     }
     const std::size_t first = out.size();
     ws.parts.clear();
-    const bool filtered = ws.filter_on && filter_early(ws, slots, out);
-    if (!filtered && collect_parts(ws, slots, ws.active, free_slots_, ws.groups, ws.parts)) {
+    bool solvable = false;
+    if (!(ws.filter_on && filter_early(ws, slots, solvable)))
+        solvable = collect_parts(ws, slots, ws.active, free_slots_, ws.groups, ws.parts);
+    if (solvable) {
         const std::vector<std::uint64_t> nothing(layout_.words, 0);
         append_product(ws.parts, nothing, out);
     }
