@@ -39,8 +39,9 @@ using reply_id = std::uint32_t;
 using node_range = std::ranges::iota_view<node_id, node_id>;
 
 /// compile and solve handle games with fewer edges than this on the calling thread alone,
-/// without starting TBB: its start costs a process about 3.5 ms, more than such a game takes.
-inline constexpr std::uint64_t small_game_edges = std::uint64_t{1} << 15;
+/// without starting TBB: its start costs a process about 3 ms, and in such a game a second thread
+/// saves less than that, or nothing (bench/README.md, 2026-12-24).
+inline constexpr std::uint64_t small_game_edges = std::uint64_t{1} << 18;
 
 /// How variable values are packed into the words of a state.
 struct state_layout {

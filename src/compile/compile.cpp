@@ -292,20 +292,21 @@ private:
             e.packed = std::span<const std::uint64_t>(frontier_).subspan(std::size_t{first - begin} * w, std::size_t{count} * w);
             return &e;
         };
-        // Thin levels, where a pipeline would cost more than it saves, and small games, where
-        // starting TBB would (see small_game_edges), are expanded here. The level's edges are
-        // guessed from the states expanded so far.
-        const std::uint64_t per_state = edges_built() / std::max<std::uint64_t>(1, expanded_);
-        const std::uint64_t guess = edges_built() + std::uint64_t{end - begin} * std::max<std::uint64_t>(1, per_state);
-        if (options_.threads == 1 || end - begin <= batch_states || guess < options_.serial_below_edges) {
-            for (std::uint32_t first = begin; first < end; first += batch_states) {
-                serial_expert_->expand(*batch(ring_[0], first, std::min(batch_states, end - first)));
-                merge(ring_[0]);
-            }
-            return;
+        std::uint32_t first = begin;
+        for (; first < end && !pipeline_pays(end - first); first += batch_states) {
+            serial_expert_->expand(*batch(ring_[0], first, std::min(batch_states, end - first)));
+            merge(ring_[0]);
         }
+        if (first >= end) return;
         parallel_ = true;
-        detail::arena_for(options_.threads).execute([&] { expand_in_pipeline(begin, end, batch); });
+        detail::arena_for(options_.threads).execute([&] { expand_in_pipeline(first, end, batch); });
+    }
+
+    // Whether to hand the rest of a level, `left` states, to the pipeline (a level can switch
+    // halfway: the game is the same either way). Not while the game is small (small_game_edges),
+    // nor for what fits in one batch: there a pipeline costs more than it saves.
+    bool pipeline_pays(std::uint32_t left) const {
+        return options_.threads != 1 && left > batch_states && edges_built() >= options_.serial_below_edges;
     }
 
     template <class Batch>

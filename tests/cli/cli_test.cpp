@@ -92,15 +92,16 @@ TEST_CASE("help describes the commands and options", "[cli]") {
         CHECK(check.out.find(option) != std::string::npos);
 }
 
-// A game of more than small_game_edges edges (lift with 7 floors: 55 326), so that TBB runs.
-std::string lift_7() {
-    const auto g = run_process(gr1x_cli + " generate lift --floors 7");
+// The lift with `floors` floors: 193 246 edges with 8, fewer than small_game_edges; 661 030 with
+// 9, more, so that TBB runs.
+std::string lift(int floors) {
+    const auto g = run_process(gr1x_cli + " generate lift --floors " + std::to_string(floors));
     REQUIRE(g.exit_code == 0);
-    return write_temp("lift_7.structuredslugs", g.out);
+    return write_temp("lift_" + std::to_string(floors) + ".structuredslugs", g.out);
 }
 
 TEST_CASE("check --threads beyond the cores runs on the cores, without a warning", "[cli]") {
-    const auto r = run_process(gr1x_cli + " check --threads 4096 " + lift_7());
+    const auto r = run_process(gr1x_cli + " check --threads 4096 " + lift(9));
     CHECK(r.exit_code == 10);
     CHECK(r.err.empty());
 }
@@ -114,8 +115,9 @@ TEST_CASE("small games and one-thread runs do not start TBB", "[cli]") {
         return r.err.find("file=libtbbmalloc") != std::string::npos;
     };
     CHECK_FALSE(starts_tbb(specs + "/slugs/ring40.structuredslugs"));  // 3 360 edges
-    CHECK_FALSE(starts_tbb("--threads 1 " + lift_7()));
-    CHECK(starts_tbb("--threads 2 " + lift_7()));
+    CHECK_FALSE(starts_tbb("--threads 2 " + lift(8)));
+    CHECK_FALSE(starts_tbb("--threads 1 " + lift(9)));
+    CHECK(starts_tbb("--threads 2 " + lift(9)));
 }
 
 TEST_CASE("check --max-states stops with exit 3 and says how far it got", "[cli]") {

@@ -3,6 +3,7 @@
 
 #include <gr1x/compile.hpp>
 #include <gr1x/error.hpp>
+#include <gr1x/generate.hpp>
 #include <gr1x/solve.hpp>
 
 #include <catch2/catch.hpp>
@@ -186,26 +187,28 @@ TEST_CASE("a state limit stops the build with a limit_error that says how far it
 }
 
 TEST_CASE("the game does not depend on the number of threads", "[compile]") {
-    std::ifstream in(std::string(GR1X_SPECS_DIR) + "/slugs/ring40.structuredslugs");
-    REQUIRE(in);
-    std::stringstream text;
-    text << in.rdbuf();
-    const spec s = gr1x::test::parse_ok(text.str(), input_format::structuredslugs);
-    compile_options one, all;
+    // Levels of more than one batch of states (64), so that the pipeline runs.
+    const spec s = gr1x::test::parse_ok(generate("gridworld", {{"width", 8}, {"height", 5}, {"obstacles", 2}}).structuredslugs,
+                                        input_format::structuredslugs);
+    compile_options one;
     one.threads = 1;
-    all.threads = 0;
-    all.serial_below_edges = 0;  // the pipeline, not the calling thread alone
     const game a = compile(s, one);
-    const game b = compile(s, all);
-    REQUIRE(a.num_states() == b.num_states());
-    REQUIRE(a.num_replies() == b.num_replies());
-    CHECK(a.num_states() == 420);  // 20 positions x (no request or one of 20), of 2^40 valuations
-    for (node_id n = 0; n < a.num_nodes(); ++n) {
-        const bool same = a.is_choice(n) ? std::ranges::equal(a.replies(n), b.replies(n))
-                                         : std::ranges::equal(a.choices(n), b.choices(n));
-        REQUIRE(same);
+    // The pipeline from the start, and from halfway through a level on: the level of states 608
+    // to 911 starts at 23 100 edges.
+    for (std::uint64_t serial_below_edges : {0, 25'000}) {
+        compile_options all;
+        all.threads = 0;
+        all.serial_below_edges = serial_below_edges;
+        const game b = compile(s, all);
+        REQUIRE(a.num_states() == b.num_states());
+        REQUIRE(a.num_replies() == b.num_replies());
+        for (node_id n = 0; n < a.num_nodes(); ++n) {
+            const bool same = a.is_choice(n) ? std::ranges::equal(a.replies(n), b.replies(n))
+                                             : std::ranges::equal(a.choices(n), b.choices(n));
+            REQUIRE(same);
+        }
+        for (node_id n = 0; n < a.num_states(); ++n) CHECK(values_of(a, n) == values_of(b, n));
     }
-    for (node_id n = 0; n < a.num_states(); ++n) CHECK(values_of(a, n) == values_of(b, n));
 }
 
 TEST_CASE("a state's moves come in the same order whatever its thread met before", "[compile]") {

@@ -39,7 +39,7 @@ void common_options::add_game_options(CLI::App& command) {
     command.add_option("--init", init, "initial-state semantics: ae (every allowed input has a winning output; default "
                                        "for slugs formats) or all (every allowed state wins; default for ltlmop)")
         ->check(CLI::IsMember({"ae", "all"}));
-    command.add_option("--threads", threads, "worker threads, at most the cores; 0 = all cores (games under 2^15 edges use one)")->default_val(0);
+    command.add_option("--threads", threads, "worker threads, at most the cores; 0 = all cores (games under 2^18 edges use one)")->default_val(0);
     command.add_option("--max-states", max_states, "stop with exit code 3 after this many states; 0 = no limit")
         ->default_val(0);
     command.add_option("--max-memory", max_memory_mib,
