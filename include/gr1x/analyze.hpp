@@ -77,6 +77,12 @@ struct finding {
     std::optional<gr1x::explanation> explanation;
 };
 
+struct analyze_progress {
+    std::string_view check;      ///< what is being asked, e.g. "the system's part alone"
+    std::uint32_t games = 0;     ///< games built so far, the one being built included
+    compile_progress building;   ///< how far the current game is built
+};
+
 struct analyze_options {
     init_mode init = init_mode::all;
     unsigned threads = 0;
@@ -87,6 +93,9 @@ struct analyze_options {
     /// solve_options::max_memory_bytes (0 = three quarters of the physical memory).
     std::uint64_t max_memory_bytes = 0;
     bool drop_unread_variables = true;  ///< as compile_options::drop_unread_variables
+    /// Called now and then from the calling thread: as each game is started, and while it is
+    /// built (as compile_options::progress).
+    std::function<void(const analyze_progress&)> progress;
 };
 
 struct analysis {

@@ -28,6 +28,7 @@
 #include <ranges>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gr1x {
@@ -128,6 +129,11 @@ public:
     /// The targets of choice c (its legal system replies); empty: the system is deadlocked.
     std::span<const node_id> replies(node_id c) const {
         return std::span<const node_id>(out_targets() + out_offsets()[c], out_offsets()[c + 1] - out_offsets()[c]);
+    }
+    /// The reply edges of all of state s's choices, [first, last): a state's choices are
+    /// consecutive, and so are each choice's replies.
+    std::pair<reply_id, reply_id> state_replies(node_id s) const {
+        return {out_offsets()[num_states_ + choice_begin_[s]], out_offsets()[num_states_ + choice_begin_[s + 1]]};
     }
     /// Reply edge id of the i-th reply of choice c.
     reply_id reply_edge(node_id c, std::uint32_t i) const { return out_offsets()[c] + i; }

@@ -9,13 +9,17 @@
 #include <gr1x/error.hpp>
 #include <gr1x/strategy.hpp>
 
-#include <boost/graph/adjacency_list.hpp>
+#include "analyze/state_steps.hpp"
+#include "core/memory_limit.hpp"
+
 #include <boost/graph/strong_components.hpp>
+#include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
 #include <array>
 #include <deque>
 #include <map>
+#include <string>
 
 namespace gr1x {
 namespace {
@@ -80,14 +84,21 @@ bool satisfiable(const spec& s, expr_id f) {
 // Cooperative questions on a game: both players work together.
 class cooperation {
 public:
-    explicit cooperation(const game& g) : g_(g), component_(g.num_states()) {
-        using graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
-        graph steps(g.num_states());
-        for (node_id s = 0; s < g.num_states(); ++s)
-            for (node_id c : g.choices(s))
-                for (node_id t : g.replies(c)) boost::add_edge(s, t, steps);
-        components_ = static_cast<std::uint32_t>(boost::strong_components(
-            steps, boost::make_iterator_property_map(component_.begin(), get(boost::vertex_index, steps))));
+    /// Throws limit_error when the game and the components' bookkeeping would need more than
+    /// `memory_limit` bytes.
+    cooperation(const game& g, std::uint64_t memory_limit) : g_(g) {
+        // Per state: its component, the search's root, discovery time and colour, its place on
+        // the depth-first stack (a vertex and an edge range) and on Tarjan's stack.
+        constexpr std::uint64_t bytes_per_state = 72;
+        const std::uint64_t needed = g.memory_bytes() + bytes_per_state * g.num_states();
+        if (needed > memory_limit)
+            throw limit_error("memory limit reached: the components of a game of " + std::to_string(g.num_states()) +
+                              " states need about " + std::to_string(needed >> 20) + " MiB with the game, more than " +
+                              std::to_string(memory_limit >> 20) + " MiB");
+        component_.resize(g.num_states());
+        const boost::typed_identity_property_map<node_id> index;
+        components_ = boost::strong_components(detail::state_steps{&g}, boost::make_iterator_property_map(component_.begin(), index),
+                                               boost::vertex_index_map(index));
         reachable_ = reachable_from_initial();
     }
 
@@ -166,6 +177,7 @@ public:
     analyzer(const spec& s, const analyze_options& o) : s_(s), o_(o) {}
 
     analysis run() {
+        check_ = "the spec itself";
         a_.synthesizable = solve_spec(s_, o_.init).realizable;
         if (a_.synthesizable) check_trivial();
         check_player(player::sys);
@@ -175,10 +187,12 @@ public:
 
 private:
     compile_options building() const {
-        return {.max_states = o_.max_states,
-                .max_memory_bytes = o_.max_memory_bytes,
-                .threads = o_.threads,
-                .drop_unread_variables = o_.drop_unread_variables};
+        compile_options c{.max_states = o_.max_states,
+                          .max_memory_bytes = o_.max_memory_bytes,
+                          .threads = o_.threads,
+                          .drop_unread_variables = o_.drop_unread_variables};
+        if (o_.progress) c.progress = [this](const compile_progress& p) { o_.progress({check_, a_.games_solved, p}); };
+        return c;
     }
     solve_options solving(init_mode mode, bool complete) const {
         return {.init = mode,
@@ -189,8 +203,10 @@ private:
     }
     game build(const spec& s) {
         ++a_.games_solved;
+        if (o_.progress) o_.progress({check_, a_.games_solved, {}});
         return compile(s, building());
     }
+    cooperation cooperate(const game& g) const { return cooperation(g, detail::memory_limit(o_.max_memory_bytes)); }
     solve_result solve_spec(const spec& s, init_mode mode, bool complete = false) {
         const game g = build(s);
         return solve(g, solving(mode, complete));
@@ -229,17 +245,17 @@ private:
              const std::function<bool(const spec&)>& fails = {}) {
         finding f{code, who, goal, method, std::move(message), std::move(blamed), std::nullopt, std::nullopt};
         if (o_.cores && base && fails) {
+            check_ = "a minimal core of sentences for " + std::string(finding_code_name(code));
             std::vector<conjunct_ref> own;
             for (section sec : {init_of(who), trans_of(who), goals_of(who)})
                 for (std::uint32_t k = 0; k < (*base)[sec].size(); ++k) own.push_back({sec, k});
-            f.core = to_original(*base, minimal_core(*base, own, [&](const spec& x) {
-                ++a_.games_solved;
-                return fails(x);
-            }));
+            f.core = to_original(*base, minimal_core(*base, own, fails));  // each test builds its games with build()
         }
         if (o_.explanations && who == player::sys &&
-            (code == finding_code::safety_unrealizable || code == finding_code::goal_unrealizable))
+            (code == finding_code::safety_unrealizable || code == finding_code::goal_unrealizable)) {
+            check_ = "how the environment wins";
             f.explanation = explain_system_failure(s_, o_.init, building());
+        }
         a_.findings.push_back(std::move(f));
     }
 
@@ -278,8 +294,10 @@ private:
     }
 
     static std::string name(player p) { return p == player::sys ? "System" : "Environment"; }
+    static std::string noun(player p) { return p == player::sys ? "system" : "environment"; }
 
     void check_trivial() {
+        check_ = "whether the strategy is trivial";
         const game g = build(s_);
         solve_options ranked = solving(o_.init, true);
         ranked.record_ranks = true;
@@ -299,27 +317,37 @@ private:
         const section init = init_of(p), trans = trans_of(p), goals = goals_of(p);
         const std::string who = name(p);
 
-        // The player's part alone, the opponent free: is it satisfiable at all?
+        // The player's part alone, the opponent free: is it satisfiable at all? Its game is freed
+        // before a finding is added (the core search and the explanation build games of their
+        // own), and so is every game below: the games analyze holds at once are what
+        // --max-memory bounds, one at a time.
         const spec safety = part({init, trans});
-        const game own = build(safety);
-        const cooperation alone(own);
-        if (own.initial().states.empty()) {
-            add(finding_code::init_unsat, p, std::nullopt, finding_method::paper, who + " initial condition is unsatisfiable.",
-                refs({init}), &safety, [&](const spec& x) { return build(x).initial().states.empty(); });
-            return;
-        }
-        if (!alone.has_step()) {
-            add(finding_code::trans_unsat, p, std::nullopt, finding_method::paper, who + " transition relation is unsatisfiable.",
-                refs({init, trans}), &safety, [&](const spec& x) { return !cooperation(build(x)).has_step(); });
-            return;
-        }
         const auto no_run = [&](const spec& x) {
             const game g = build(x);
             std::vector<const bit_set*> all;
             for (const bit_set& goal : g.goals(p)) all.push_back(&goal);
-            return !cooperation(g).infinite_run(all, p == player::sys && x[goals].empty());
+            return !cooperate(g).infinite_run(all, p == player::sys && x[goals].empty());
         };
-        if (!alone.infinite_run({}, p == player::sys)) {
+        enum class failure { none, no_initial_state, no_step, no_infinite_run };
+        check_ = "the " + noun(p) + "'s part alone";
+        const failure alone = [&] {
+            const game own = build(safety);
+            if (own.initial().states.empty()) return failure::no_initial_state;
+            const cooperation steps = cooperate(own);
+            if (!steps.has_step()) return failure::no_step;
+            return steps.infinite_run({}, p == player::sys) ? failure::none : failure::no_infinite_run;
+        }();
+        if (alone == failure::no_initial_state) {
+            add(finding_code::init_unsat, p, std::nullopt, finding_method::paper, who + " initial condition is unsatisfiable.",
+                refs({init}), &safety, [&](const spec& x) { return build(x).initial().states.empty(); });
+            return;
+        }
+        if (alone == failure::no_step) {
+            add(finding_code::trans_unsat, p, std::nullopt, finding_method::paper, who + " transition relation is unsatisfiable.",
+                refs({init, trans}), &safety, [&](const spec& x) { return !cooperate(build(x)).has_step(); });
+            return;
+        }
+        if (alone == failure::no_infinite_run) {
             add(finding_code::trans_unsat_multistep, p, std::nullopt, finding_method::exact,
                 who + " initial condition inconsistent with transition relation. Every play deadlocks the " +
                     (p == player::sys ? "robot" : "environment") + " within a few steps, whatever the " +
@@ -339,16 +367,22 @@ private:
                 explained = true;
                 continue;
             }
+            check_ = noun(p) + " goal " + std::to_string(i) + " with its safety";
             const spec with_goal_spec = part({init, trans, goals}, p, {i});
-            const game with_goal = build(with_goal_spec);
-            const cooperation run(with_goal);
+            const auto [met, recurs] = [&] {
+                const game with_goal = build(with_goal_spec);
+                const cooperation run = cooperate(with_goal);
+                const bit_set& goal = with_goal.goals(p).front();
+                const bool meets = run.meets_somewhere(goal);
+                return std::pair(meets, meets && run.infinite_run({&goal}, false));
+            }();
             so_far.push_back(i);
-            if (!run.meets_somewhere(with_goal.goals(p).front())) {
+            if (!met) {
                 add(finding_code::goal_trans_unsat, p, i, finding_method::paper,
                     who + " highlighted goal(s) inconsistent with transition relation: " + std::to_string(i),
                     refs({init, trans}, i, goals), &with_goal_spec, no_run);
                 explained = true;
-            } else if (!run.infinite_run({&with_goal.goals(p).front()}, false)) {
+            } else if (!recurs) {
                 add(finding_code::goal_trans_unsat, p, i, finding_method::exact,
                     who + " highlighted goal(s) inconsistent with transition relation: " + std::to_string(i) +
                         ". The goal can be met, but not again and again under the " +
@@ -357,6 +391,7 @@ private:
                     refs({init, trans}, i, goals), &with_goal_spec, no_run);
                 explained = true;
             } else if (!explained && so_far.size() > 1) {
+                check_ = noun(p) + " goals 0 to " + std::to_string(i) + " together";
                 const spec together = part({init, trans, goals}, p, so_far);
                 if (no_run(together)) {
                     add(finding_code::goal_trans_unsat, p, i, finding_method::exact,
@@ -377,6 +412,7 @@ private:
 
     // Deadlock first (the environment forces a safety violation), then the goals added one by one.
     void check_system_realizability() {
+        check_ = "the system's safety against the environment";
         const spec safety = part({section::env_init, section::sys_init, section::env_trans, section::sys_trans});
         if (unrealizable(safety)) {
             add(finding_code::safety_unrealizable, player::sys, std::nullopt, finding_method::paper,
@@ -387,6 +423,7 @@ private:
         std::vector<std::uint32_t> goals;
         for (std::uint32_t i = 0; i < s_[section::sys_liveness].size(); ++i) {
             goals.push_back(i);
+            check_ = "system goals 0 to " + std::to_string(i) + " against the environment";
             const spec first = part({section::env_init, section::sys_init, section::env_trans, section::sys_trans,
                                      section::env_liveness, section::sys_liveness},
                                     player::sys, goals);
@@ -402,6 +439,7 @@ private:
     // recurring, from some initial state? Asked as a game in which the system's only goal is
     // false: it then wins exactly by blocking what the environment needs.
     void check_environment_realizability() {
+        check_ = "whether the system can block the environment";
         const spec blocks_all = part({section::env_init, section::sys_init, section::env_trans, section::sys_trans},
                                      player::env, {}, true);
         const auto fails = [&](const spec& x) { return some_initial_state_wins(x); };
@@ -412,6 +450,7 @@ private:
             return;
         }
         for (std::uint32_t i = 0; i < s_[section::env_liveness].size(); ++i) {
+            check_ = "whether the system can keep environment goal " + std::to_string(i) + " from recurring";
             const spec blocks_i = part({section::env_init, section::sys_init, section::env_trans, section::sys_trans,
                                         section::env_liveness},
                                        player::env, {i}, true);
@@ -431,6 +470,7 @@ private:
     const spec& s_;
     const analyze_options& o_;
     analysis a_;
+    std::string check_;  // what the games built now are for (analyze_progress::check)
 };
 
 }  // namespace

@@ -19,8 +19,10 @@
 #endif
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <memory>
+#include <numeric>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -44,6 +46,11 @@ struct expansion {
     std::vector<std::uint64_t> targets;         // words per reply
     std::vector<std::uint64_t> target_hashes;   // per reply, for the state table
     std::vector<bool> step_goal_bits;           // per reply, per step goal
+
+    std::uint64_t memory_bytes() const {
+        return 4 * (choice_counts.capacity() + reply_counts.capacity()) + 8 * (targets.capacity() + target_hashes.capacity()) +
+               step_goal_bits.capacity() / 8;
+    }
 
     void clear() {
         choice_counts.clear();
@@ -231,6 +238,7 @@ public:
         parts_.reply_begin = {0};
         step_bits_.resize(c_.step_goal_programs.size());
         ring_.resize(1);
+        ring_bytes_.resize(1);
     }
 
     game build() {
@@ -246,7 +254,14 @@ public:
     }
 
 private:
+    // A batch has 64 states, fewer where states have many replies (the first has one, and each
+    // is sized by the replies per state of the last): its buffers (16 bytes and more per reply)
+    // then stay near a MiB instead of growing with the replies of 64 states (analyze's games
+    // with a player free have up to a million replies per state: 1 GiB a batch). Buffers grown
+    // past max_kept_batch_bytes by a state with that many are freed before the next batch.
     static constexpr std::uint32_t batch_states = 64;
+    static constexpr std::uint64_t batch_replies = std::uint64_t{1} << 16;
+    static constexpr std::uint64_t max_kept_batch_bytes = std::uint64_t{64} << 20;
     static constexpr std::size_t prefetch_distance = 8;
 
     void add_initial_states() {
@@ -287,15 +302,18 @@ private:
         frontier_ = table_.copy_states(begin, end);
         const std::uint32_t w = c_.layout.words;
         auto batch = [&](expansion& e, std::uint32_t first, std::uint32_t count) -> expansion* {
+            if (e.memory_bytes() > max_kept_batch_bytes) e = expansion{};
             e.clear();
             e.state_count = count;
             e.packed = std::span<const std::uint64_t>(frontier_).subspan(std::size_t{first - begin} * w, std::size_t{count} * w);
             return &e;
         };
         std::uint32_t first = begin;
-        for (; first < end && !pipeline_pays(end - first); first += batch_states) {
-            serial_expert_->expand(*batch(ring_[0], first, std::min(batch_states, end - first)));
+        while (first < end && !pipeline_pays(end - first)) {
+            const std::uint32_t count = std::min(next_batch_states_.load(std::memory_order_relaxed), end - first);
+            serial_expert_->expand(*batch(ring_[0], first, count));
             merge(ring_[0]);
+            first += count;
         }
         if (first >= end) return;
         parallel_ = true;
@@ -313,6 +331,7 @@ private:
     void expand_in_pipeline(std::uint32_t begin, std::uint32_t end, Batch& batch) {
         if (!experts_) experts_.emplace([this] { return expander(c_); });
         ring_.resize(std::max(ring_.size(), 2 * static_cast<std::size_t>(tbb::this_task_arena::max_concurrency())));
+        ring_bytes_.resize(ring_.size());
         // At most ring_.size() batches are in flight and they finish in order, so batch k can
         // reuse the buffers of batch k - ring_.size().
         std::uint32_t next = begin;
@@ -325,7 +344,8 @@ private:
                                                        fc.stop();
                                                        return nullptr;
                                                    }
-                                                   const std::uint32_t count = std::min(batch_states, end - next);
+                                                   const std::uint32_t count =
+                                                       std::min(next_batch_states_.load(std::memory_order_relaxed), end - next);
                                                    expansion* e = batch(ring_[batches++ % ring_.size()], next, count);
                                                    next += count;
                                                    return e;
@@ -377,6 +397,10 @@ private:
             parts_.choice_begin.push_back(static_cast<std::uint32_t>(parts_.reply_begin.size() - 1));
             ++expanded_;
         }
+        const std::uint64_t replies_per_state = std::max<std::uint64_t>(1, e.target_hashes.size() / std::max(1U, e.state_count));
+        const std::uint64_t states = std::clamp<std::uint64_t>(batch_replies / replies_per_state, 1, batch_states);
+        next_batch_states_.store(static_cast<std::uint32_t>(states), std::memory_order_relaxed);
+        ring_bytes_[static_cast<std::size_t>(&e - ring_.data())] = e.memory_bytes();
         check_memory();
         report_progress(false);
     }
@@ -449,9 +473,11 @@ private:
         const std::uint64_t replies = reply_targets_.size();
         // The peak comes when the graph is built: its 12 bytes per reply edge and 12 per node
         // (two row starts, a choice's state, a state's first choice), the builder's offset
-        // tables and the packed states; the index of states is gone by then.
+        // tables and the packed states; the index of states is gone by then. Until then the
+        // batches' buffers (as big as when each was last merged) and the level's copy count too.
+        const std::uint64_t batches = std::accumulate(ring_bytes_.begin(), ring_bytes_.end(), std::uint64_t{0});
         return table_.memory_bytes() + 4 * (states + choices) + replies * step_bits_.size() / 8 + 12 * replies +
-               12 * (states + choices);
+               12 * (states + choices) + batches + 8 * frontier_.capacity();
     }
 
     void check_memory() const {
@@ -515,6 +541,7 @@ private:
         experts_.reset();
         serial_expert_.reset();
         detail::release(ring_);
+        detail::release(ring_bytes_);
         detail::release(frontier_);
         detail::release(last_serial_);
         detail::release(last_reply_);
@@ -567,6 +594,8 @@ private:
     std::vector<std::vector<bool>> step_bits_;
     std::vector<std::uint64_t> frontier_;
     std::vector<expansion> ring_;
+    std::vector<std::uint64_t> ring_bytes_;  // parallel to ring_: its buffers' bytes when last merged
+    std::atomic<std::uint32_t> next_batch_states_ = 1;  // read by the pipeline's first stage
     detail::chunked_vector<node_id> reply_targets_;  // per reply edge
     std::uint32_t serial_ = 0;               // numbers the choices, for reply deduplication
     std::vector<std::uint32_t> last_serial_;  // per state: the last choice that reached it

@@ -160,3 +160,29 @@ TEST_CASE("random specs: every unsatisfiability claim has no cooperative run", "
     }
     CHECK(claims > 50);
 }
+
+TEST_CASE("analyze numbers the games it builds and reports what each is for", "[analyze]") {
+    const parse_result parsed = parse_file((paper / "example2_firefighting.spec").string(), input_format::ltlmop);
+    REQUIRE(parsed.spec);
+    std::vector<std::pair<std::string, std::uint32_t>> reports;  // (check, games)
+    const analysis a = analyze(*parsed.spec, {.init = init_mode::all, .progress = [&](const analyze_progress& p) {
+                                                  reports.emplace_back(std::string(p.check), p.games);
+                                              }});
+    REQUIRE_FALSE(reports.empty());
+    CHECK(reports.front() == std::pair<std::string, std::uint32_t>("the spec itself", 1));
+    // Each game is announced as it starts, with the next number: no number is skipped, and the
+    // last is the count the analysis gives (the core's and the explanation's games included).
+    for (std::size_t k = 1; k < reports.size(); ++k) {
+        INFO(reports[k].first);
+        CHECK(reports[k].second >= reports[k - 1].second);
+        CHECK(reports[k].second <= reports[k - 1].second + 1);
+    }
+    CHECK(reports.back().second == a.games_solved);
+    auto reported = [&](const std::string& check) {
+        return std::any_of(reports.begin(), reports.end(), [&](const auto& r) { return r.first == check; });
+    };
+    CHECK(reported("the system's part alone"));
+    CHECK(reported("the system's safety against the environment"));
+    CHECK(reported("a minimal core of sentences for safety_unrealizable"));
+    CHECK(reported("how the environment wins"));
+}

@@ -80,13 +80,21 @@ std::string explanation_text(const loaded_spec& l, const explanation& e) {
 int run_analyze(const analyze_command_options& o) {
     const auto start = std::chrono::steady_clock::now();
     const loaded_spec loaded = load_spec(o);
-    const analysis a = analyze(loaded.spec, {.init = o.init_mode(loaded.format),
-                                             .threads = o.threads,
-                                             .cores = !o.no_core,
-                                             .explanations = !o.no_explanation,
-                                             .max_states = o.max_states,
-                                             .max_memory_bytes = o.max_memory_mib << 20,
-                                             .drop_unread_variables = !o.all_variables});
+    const analysis a = [&] {
+        progress_line line(!o.quiet);  // gone before the result is written
+        return analyze(loaded.spec, {.init = o.init_mode(loaded.format),
+                                     .threads = o.threads,
+                                     .cores = !o.no_core,
+                                     .explanations = !o.no_explanation,
+                                     .max_states = o.max_states,
+                                     .max_memory_bytes = o.max_memory_mib << 20,
+                                     .drop_unread_variables = !o.all_variables,
+                                     .progress = [&](const analyze_progress& p) {
+                                         line.show(fmt::format("analyzing {} (game {}): {} states ({} expanded), {} edges",
+                                                               p.check, p.games, p.building.states, p.building.expanded,
+                                                               p.building.edges));
+                                     }});
+    }();
     std::string result;
     if (o.json) {
         json findings = json::array();

@@ -78,30 +78,18 @@ loaded_spec load_spec(const common_options& o) {
     return {std::move(*parsed.spec), *format, seconds_since(start), std::move(parsed.workspace), parsed.location_variable};
 }
 
-namespace {
+progress_line::progress_line(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)) {}
 
-// One self-overwriting status line on stderr, shown only on a terminal and only once the
-// work has taken more than a second.
-class progress_line {
-public:
-    explicit progress_line(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)) {}
-    ~progress_line() {
-        if (shown_) std::fputs("\r\033[K", stderr);
-    }
-    void show(const std::string& text) {
-        if (!enabled_ || seconds_since(start_) < 1.0) return;
-        std::fprintf(stderr, "\r\033[Kgr1x: %s", text.c_str());
-        std::fflush(stderr);
-        shown_ = true;
-    }
+progress_line::~progress_line() {
+    if (shown_) std::fputs("\r\033[K", stderr);
+}
 
-private:
-    bool enabled_;
-    bool shown_ = false;
-    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
-
-}  // namespace
+void progress_line::show(const std::string& text) {
+    if (!enabled_ || seconds_since(start_) < 1.0) return;
+    std::fprintf(stderr, "\r\033[Kgr1x: %s", text.c_str());
+    std::fflush(stderr);
+    shown_ = true;
+}
 
 game build_game(const loaded_spec& s, const common_options& o, double& seconds) {
     const auto start = std::chrono::steady_clock::now();

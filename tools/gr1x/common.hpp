@@ -65,6 +65,22 @@ void add_spec_options(CLI::App& command, std::string& spec_path, std::string& fo
 /// Parses the spec named on the command line; bad input becomes failure{exit_bad_input}.
 loaded_spec load_spec(const common_options& o);
 
+/// One self-overwriting status line on stderr, shown only on a terminal and only once the
+/// work has taken more than a second; erased when it goes.
+class progress_line {
+public:
+    explicit progress_line(bool enabled);
+    ~progress_line();
+    progress_line(const progress_line&) = delete;
+    progress_line& operator=(const progress_line&) = delete;
+    void show(const std::string& text);
+
+private:
+    bool enabled_;
+    bool shown_ = false;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
 /// Builds the game, showing progress on stderr when it is a terminal and the work is slow.
 game build_game(const loaded_spec& s, const common_options& o, double& seconds);
 
