@@ -90,9 +90,8 @@ int run_analyze(const analyze_command_options& o) {
                                      .max_memory_bytes = o.max_memory_mib << 20,
                                      .drop_unread_variables = !o.all_variables,
                                      .progress = [&](const analyze_progress& p) {
-                                         line.show(fmt::format("analyzing {} (game {}): {} states ({} expanded), {} edges",
-                                                               p.check, p.games, p.building.states, p.building.expanded,
-                                                               p.building.edges));
+                                         line.show(fmt::format("analyzing {} (game {}): {}", p.check, p.games,
+                                                               build_progress_text(p.building)));
                                      }});
     }();
     std::string result;

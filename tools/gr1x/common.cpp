@@ -91,6 +91,10 @@ void progress_line::show(const std::string& text) {
     shown_ = true;
 }
 
+std::string build_progress_text(const compile_progress& p) {
+    return fmt::format("{} states ({} expanded), {} edges", p.states, p.expanded, p.edges);
+}
+
 game build_game(const loaded_spec& s, const common_options& o, double& seconds) {
     const auto start = std::chrono::steady_clock::now();
     progress_line line(!o.quiet);
@@ -101,8 +105,7 @@ game build_game(const loaded_spec& s, const common_options& o, double& seconds) 
         .drop_unread_variables = !o.all_variables,
         .progress =
             [&](const compile_progress& p) {
-                line.show(fmt::format("building the game: {} states ({} expanded), {} edges", p.states, p.expanded,
-                                      p.edges));
+                line.show("building the game: " + build_progress_text(p));
             },
     };
     game g = compile(s.spec, options);

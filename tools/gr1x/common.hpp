@@ -81,6 +81,9 @@ private:
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+/// How far a game is built, for a progress line: "N states (M expanded), E edges".
+std::string build_progress_text(const compile_progress& p);
+
 /// Builds the game, showing progress on stderr when it is a terminal and the work is slow.
 game build_game(const loaded_spec& s, const common_options& o, double& seconds);
 
