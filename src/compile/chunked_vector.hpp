@@ -5,7 +5,6 @@
 #include "core/populate.hpp"
 
 #include <cstddef>
-#include <memory>
 #include <vector>
 
 namespace gr1x::detail {
@@ -18,24 +17,32 @@ public:
     const T& operator[](std::size_t i) const { return chunks_[i / chunk][i % chunk]; }
 
     void push_back(const T& value) {
-        if (size_ == chunks_.size() * chunk) chunks_.push_back(std::make_unique_for_overwrite<T[]>(chunk));
-        chunks_[size_ / chunk][size_ % chunk] = value;
+        if (size_ == chunks_.size() * chunk) chunks_.emplace_back().reserve(chunk);
+        chunks_.back().push_back(value);
         ++size_;
     }
     /// Drops the elements from `n` on.
     void truncate(std::size_t n) {
         size_ = n;
         chunks_.resize((n + chunk - 1) / chunk);
+        if (!chunks_.empty()) chunks_.back().resize(n - (chunks_.size() - 1) * chunk);
     }
     std::size_t memory_bytes() const { return chunks_.size() * chunk * sizeof(T); }
 
     /// Appends everything to `out` and empties this, freeing each chunk as soon as it is copied.
+    /// A single chunk at least half full moves into an empty `out` without a copy, which would
+    /// cost fresh memory, expensive where a page's first touch is (bench/README.md:
+    /// example_outermost_fixed_point_unrealizability, 0.8 M edges, 34.4 -> 32.5 ms); a chunk
+    /// less full is copied, so that `out` holds no more than half again what it needs.
     void move_into(std::vector<T>& out) {
-        reserve_mapped(out, out.size() + size_);
-        for (std::size_t k = 0; k < chunks_.size(); ++k) {
-            const std::size_t n = std::min(chunk, size_ - k * chunk);
-            out.insert(out.end(), chunks_[k].get(), chunks_[k].get() + n);
-            chunks_[k].reset();
+        if (out.empty() && chunks_.size() == 1 && 2 * size_ >= chunk) {
+            out = std::move(chunks_[0]);
+        } else {
+            reserve_mapped(out, out.size() + size_);
+            for (std::vector<T>& c : chunks_) {
+                out.insert(out.end(), c.begin(), c.end());
+                std::vector<T>().swap(c);
+            }
         }
         chunks_.clear();
         size_ = 0;
@@ -43,7 +50,7 @@ public:
 
 private:
     static constexpr std::size_t chunk = std::size_t{1} << 20;
-    std::vector<std::unique_ptr<T[]>> chunks_;
+    std::vector<std::vector<T>> chunks_;
     std::size_t size_ = 0;
 };
 

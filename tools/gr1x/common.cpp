@@ -208,6 +208,12 @@ int run_command(const std::function<int()>& body) {
     // the builder's freed arrays stay in the heap beside the game: peak RSS on gridworld_40
     // (15 M edges, 2 threads) was 16.0-16.5 bytes per edge, with this 15.6-15.8.
     mallopt(M_MMAP_THRESHOLD, 1 << 20);
+    // Freed memory at the top of the heap stays there for the next blocks: by default glibc gives
+    // back all over 128 KiB, and the solver's bit sets of every iteration (336 KiB each on
+    // gridworld_40) were mapped afresh each time, where a fresh page costs about 20 microseconds
+    // (bench/README.md): gridworld_40 0.87 -> 0.74 s, peak RSS the same. The builder still
+    // trims before the game's arrays are allocated (compile.cpp, release_freed_memory).
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
     try {
         return body();
