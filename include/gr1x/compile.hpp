@@ -36,6 +36,10 @@ struct compile_options {
     /// (see state_layout::stored), and merge the replies and moves that become equal. The verdict
     /// and the winning status of every valuation are the same either way.
     bool drop_unread_variables = true;
+    /// Let a choice whose replies are bound to be those of an earlier one (the same move
+    /// values and the same residual formulas) copy them instead of enumerating them again, where
+    /// a trial shows that this saves work. The game is the same either way.
+    bool reuse_replies = true;
     /// Called now and then from the calling thread while the game is built.
     std::function<void(const compile_progress&)> progress;
 };

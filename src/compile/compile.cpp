@@ -46,9 +46,17 @@ struct expansion {
     std::vector<std::uint64_t> targets;         // words per reply
     std::vector<std::uint64_t> target_hashes;   // per reply, for the state table
     std::vector<bool> step_goal_bits;           // per reply, per step goal
+    // Per choice: 2t + 1 when its replies are those of reply template t of the expander that
+    // made the batch (then it lists no replies here), 2t when it makes template t, no_template
+    // otherwise (see expander::reply_template).
+    std::vector<std::uint32_t> choice_templates;
+    std::vector<std::uint32_t> template_restarts;  // the states before which that expander's templates start anew
+    std::uint32_t expander = 0;
 
     std::uint64_t memory_bytes() const {
-        return 4 * (choice_counts.capacity() + reply_counts.capacity()) + 8 * (targets.capacity() + target_hashes.capacity()) +
+        return 4 * (choice_counts.capacity() + reply_counts.capacity() + choice_templates.capacity() +
+                    template_restarts.capacity()) +
+               8 * (targets.capacity() + target_hashes.capacity()) +
                step_goal_bits.capacity() / 8;
     }
 
@@ -58,8 +66,12 @@ struct expansion {
         targets.clear();
         target_hashes.clear();
         step_goal_bits.clear();
+        choice_templates.clear();
+        template_restarts.clear();
     }
 };
+
+constexpr std::uint32_t no_template = ~std::uint32_t{0};
 
 // Step goals are partially evaluated once per state, and again once per move where they read
 // the next inputs, so that each reply only evaluates what depends on the next outputs (often
@@ -82,6 +94,7 @@ public:
     /// Call before each state: ids handed out for earlier states may then lapse.
     void start_state() {
         if (residuals_.size() < max_residuals) return;
+        ++resets_;
         residuals_.clear();
         for (detail::residual_cache& cache : by_state_) cache.clear();
         by_move_.clear();
@@ -106,6 +119,8 @@ public:
     }
 
     const program& operator[](std::uint32_t id) const { return residuals_[id]; }
+    /// How often start_state() let the ids lapse.
+    std::uint64_t resets() const { return resets_; }
 
 private:
     static constexpr std::size_t max_residuals = std::size_t{1} << 14;
@@ -120,19 +135,23 @@ private:
     std::vector<detail::residual_cache> by_state_;    // per step goal
     std::unordered_map<std::uint64_t, std::uint32_t> by_move_;  // (residual, next inputs) -> residual
     std::vector<program> residuals_;
+    std::uint64_t resets_ = 0;
 };
 
 // Per-thread successor enumeration.
 class expander {
 public:
-    explicit expander(const compiled_spec& c)
-        : c_(c),
+    expander(const compiled_spec& c, std::uint32_t index, bool reuse_replies)
+        : index_(index),
+          c_(c),
           slots_(c.domains),
           env_ws_(c.env_trans->make_workspace()),
           sys_ws_(c.sys_trans->make_workspace()),
-          goals_(c) {}
+          goals_(c),
+          templates_on_(reuse_replies && !c.drops_input) {}
 
     void expand(expansion& e) {
+        e.expander = index_;
         const std::uint32_t w = c_.layout.words;
         for (std::uint32_t k = 0; k < e.state_count; ++k) {
             const std::span<const std::uint64_t> s(e.packed.data() + std::size_t{k} * w, w);
@@ -151,6 +170,7 @@ public:
             c_.env_trans->prepare(*env_ws_, slots_);
             c_.env_trans->solve(*env_ws_, slots_, moves_);
             c_.sys_trans->prepare(*sys_ws_, slots_);
+            if (templates_on_) restart_stale_templates(e, k);
             // When no SYS_TRANS conjunct reads the next inputs, all moves get the same replies,
             // and without step goals nothing reads a move's values.
             const bool replies_per_move = c_.sys_trans->reads_late_slots(*sys_ws_);
@@ -164,10 +184,23 @@ public:
                     note_goal_outputs();
                 }
                 if (replies_per_move || m == 0) {
+                    solvable_ = c_.sys_trans->specialize_late(*sys_ws_, slots_);
+                    replies_known_ = false;
+                }
+                const std::uint32_t t = solvable_ && templates_on_ ? reply_template(x) : no_template;
+                e.choice_templates.push_back(t);
+                if (t != no_template && t % 2 == 1) {
+                    e.reply_counts.push_back(0);
+                    if (load_moves) c_.forget(slots_, c_.n, c_.inputs);
+                    continue;
+                }
+                if (!replies_known_) {
                     replies_.clear();
-                    c_.sys_trans->solve(*sys_ws_, slots_, replies_);
+                    if (solvable_) c_.sys_trans->solve_specialized(*sys_ws_, slots_, replies_);
+                    replies_known_ = true;
                 }
                 e.reply_counts.push_back(static_cast<std::uint32_t>(replies_.size() / w));
+                if (t != no_template) template_replies_ += replies_.size() / w;
                 for (std::size_t r = 0; r < replies_.size(); r += w) {
                     const std::size_t at = e.targets.size();
                     for (std::uint32_t i = 0; i < w; ++i) e.targets.push_back((x[i] | replies_[r + i]) & c_.stored_mask[i]);
@@ -180,6 +213,51 @@ public:
     }
 
 private:
+    // A choice's replies and their goal bits are determined by the move's stored values, the
+    // residuals of SYS_TRANS once the move is known, and the residuals of the step goals.
+    // Choices that agree on those (in a gridworld, the robot's and the obstacles' positions
+    // after the move, reached from different states; 8 of 9 choices on gridworld_16) share a
+    // template, the first of them, whose replies the merge copies instead of enumerating them
+    // and looking each target up again. Not where an input is left out of the states: there
+    // the merge drops choices the same as an earlier one of their state, templates among them.
+    // A lookup and a copy cost about what enumerating a few replies does, so templates stay on
+    // only where the choices of a trial save many: min_saved_replies per choice, counted as the
+    // hits times the replies per template (example_outermost_fixed_point_unrealizability: 0.9
+    // hits a choice, 43 replies a template, 36.3 -> 29.2 ms; gridworld_16: 0.8 of 4.4, and
+    // gridworld_8 took 3 % longer with them; arbiter_7 has no hits).
+    std::uint32_t reply_template(std::span<const std::uint64_t> x) {
+        key_.assign(choice_goals_.begin(), choice_goals_.end());
+        for (std::uint32_t i = 0; i < x.size(); ++i) {
+            const std::uint64_t stored = x[i] & c_.stored_mask[i];
+            key_.push_back(static_cast<std::uint32_t>(stored));
+            key_.push_back(static_cast<std::uint32_t>(stored >> 32));
+        }
+        key_.insert(key_.end(), sys_ws_->active.begin(), sys_ws_->active.end());
+        const auto* known = templates_.find(key_);
+        if (++template_lookups_ == template_trial) {
+            const std::uint64_t templates = template_trial - template_hits_;
+            templates_on_ = template_hits_ * template_replies_ >= min_saved_replies * template_trial * templates;
+        }
+        if (known) {
+            ++template_hits_;
+            return 2 * static_cast<std::uint32_t>((*known)[0]) + 1;
+        }
+        const std::uint64_t id = next_template_++;
+        templates_.insert(key_, std::span(&id, 1));
+        return 2 * static_cast<std::uint32_t>(id);
+    }
+
+    // Templates are keyed by residual ids, which lapse when a cache is trimmed: they start anew
+    // then, and when there are many.
+    void restart_stale_templates(expansion& e, std::uint32_t state) {
+        if (sys_ws_->trims == seen_trims_ && goals_.resets() == seen_resets_ && next_template_ < max_templates) return;
+        templates_.clear();
+        next_template_ = 0;
+        seen_trims_ = sys_ws_->trims;
+        seen_resets_ = goals_.resets();
+        e.template_restarts.push_back(state);
+    }
+
     bool reads_next_input(const program& p) const {
         return std::any_of(p.support.begin(), p.support.end(), [&](detail::slot_id v) {
             return v >= c_.n && c_.layout.variables[v - c_.n].owner == player::env;
@@ -204,6 +282,11 @@ private:
         c_.forget(slots_, c_.n, goal_outputs_);
     }
 
+    static constexpr std::uint64_t max_templates = std::uint64_t{1} << 16;
+    static constexpr std::uint64_t template_trial = 64;
+    static constexpr std::uint64_t min_saved_replies = 8;  // per choice of the trial
+
+    std::uint32_t index_;
     const compiled_spec& c_;
     std::vector<interval> slots_;
     std::unique_ptr<section_solver::workspace> env_ws_, sys_ws_;
@@ -213,6 +296,12 @@ private:
     std::vector<std::uint32_t> goals_per_move_;  // the state's goals that read the next inputs
     std::vector<std::uint32_t> goal_outputs_;    // the outputs whose next values those goals read
     std::vector<std::uint64_t> moves_, replies_;
+    bool solvable_ = false, replies_known_ = false;  // of the current move's SYS_TRANS residuals
+    bool templates_on_;
+    detail::words_by_ids templates_;  // the template id by key_
+    std::vector<std::uint32_t> key_;
+    std::uint64_t next_template_ = 0, seen_trims_ = 0, seen_resets_ = 0, template_lookups_ = 0, template_hits_ = 0,
+                  template_replies_ = 0;  // of the templates made
 };
 
 // glibc keeps freed blocks of the heap mapped (the 4 MiB chunks of the reply array among them,
@@ -231,7 +320,7 @@ void release_freed_memory() {
 class builder {
 public:
     builder(const spec& s, const compile_options& o)
-        : c_(s, o.drop_unread_variables), options_(o), table_(c_.layout.words), serial_expert_(std::in_place, c_) {
+        : c_(s, o.drop_unread_variables), options_(o), table_(c_.layout.words), serial_expert_(std::in_place, c_, next_expander_++, o.reuse_replies) {
         memory_limit_ = detail::memory_limit(o.max_memory_bytes);
         parts_.layout = c_.layout;
         parts_.choice_begin = {0};
@@ -329,7 +418,7 @@ private:
 
     template <class Batch>
     void expand_in_pipeline(std::uint32_t begin, std::uint32_t end, Batch& batch) {
-        if (!experts_) experts_.emplace([this] { return expander(c_); });
+        if (!experts_) experts_.emplace([this] { return expander(c_, next_expander_++, options_.reuse_replies); });
         ring_.resize(std::max(ring_.size(), 2 * static_cast<std::size_t>(tbb::this_task_arena::max_concurrency())));
         ring_bytes_.resize(ring_.size());
         // At most ring_.size() batches are in flight and they finish in order, so batch k can
@@ -363,12 +452,30 @@ private:
         const bool dedupe = c_.drops_variables();
         std::size_t choice = 0, reply = 0, bit = 0;
         const std::size_t nbits = step_bits_.size();
+        if (templates_.size() <= e.expander) templates_.resize(e.expander + 1);
+        std::vector<reply_range>& templates = templates_[e.expander];
+        std::size_t restart = 0;
         for (std::uint32_t k = 0; k < e.state_count; ++k) {
+            if (restart < e.template_restarts.size() && e.template_restarts[restart] == k) {
+                templates.clear();
+                ++restart;
+            }
             const std::uint32_t first_choice = static_cast<std::uint32_t>(parts_.reply_begin.size() - 1);
             for (std::uint32_t ch = 0; ch < e.choice_counts[k]; ++ch, ++choice) {
+                const std::uint32_t tmpl = e.choice_templates[choice];
+                const std::size_t begin = reply_targets_.size();
+                if (tmpl != no_template && tmpl % 2 == 1) {
+                    const reply_range from = templates[tmpl / 2];
+                    check_edge_capacity(from.end - from.begin);
+                    for (std::size_t r = from.begin; r < from.end; ++r) {
+                        reply_targets_.push_back(reply_targets_[r]);
+                        for (std::vector<bool>& bits : step_bits_) bits.push_back(bits[r]);
+                    }
+                    parts_.reply_begin.push_back(static_cast<std::uint32_t>(reply_targets_.size()));
+                    continue;
+                }
                 const std::uint32_t replies = e.reply_counts[choice];
                 check_edge_capacity(replies);
-                const std::size_t begin = reply_targets_.size();
                 ++serial_;
                 for (std::uint32_t r = 0; r < replies; ++r, ++reply, bit += nbits) {
                     // Hide the table's cache misses: start loading a few replies ahead.
@@ -392,6 +499,10 @@ private:
                     for (auto& bits : step_bits_) bits.resize(begin);
                     continue;
                 }
+                if (tmpl != no_template) {
+                    if (templates.size() <= tmpl / 2) templates.resize(tmpl / 2 + 1);
+                    templates[tmpl / 2] = {static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(reply_targets_.size())};
+                }
                 parts_.reply_begin.push_back(static_cast<std::uint32_t>(reply_targets_.size()));
             }
             parts_.choice_begin.push_back(static_cast<std::uint32_t>(parts_.reply_begin.size() - 1));
@@ -404,6 +515,10 @@ private:
         check_memory();
         report_progress(false);
     }
+
+    struct reply_range {
+        std::uint32_t begin = 0, end = 0;  // in reply_targets_
+    };
 
     // Whether the reply whose step goal bits start at bits[from] meets the same goals as reply r
     // kept. Only where goals read variables the states leave out can replies to one state differ.
@@ -474,10 +589,13 @@ private:
         // The peak comes when the graph is built: its 12 bytes per reply edge and 12 per node
         // (two row starts, a choice's state, a state's first choice), the builder's offset
         // tables and the packed states; the index of states is gone by then. Until then the
-        // batches' buffers (as big as when each was last merged) and the level's copy count too.
+        // batches' buffers (as big as when each was last merged), the templates and the level's
+        // copy count too.
         const std::uint64_t batches = std::accumulate(ring_bytes_.begin(), ring_bytes_.end(), std::uint64_t{0});
+        std::uint64_t templates = 0;
+        for (const auto& t : templates_) templates += sizeof(reply_range) * t.capacity();
         return table_.memory_bytes() + 4 * (states + choices) + replies * step_bits_.size() / 8 + 12 * replies +
-               12 * (states + choices) + batches + 8 * frontier_.capacity();
+               12 * (states + choices) + batches + templates + 8 * frontier_.capacity();
     }
 
     void check_memory() const {
@@ -548,6 +666,7 @@ private:
         detail::release(sorted_);
         detail::release(other_);
         detail::release(choice_by_hash_);
+        detail::release(templates_);
     }
 
     // The goal evaluated on every state, read as the current (offset 0) or next (offset n) values.
@@ -585,6 +704,7 @@ private:
     }
 
     compiled_spec c_;
+    std::atomic<std::uint32_t> next_expander_ = 0;  // numbers the expanders
     const compile_options& options_;
     detail::state_table table_;
     std::optional<expander> serial_expert_;                           // expands on the calling thread
@@ -602,6 +722,7 @@ private:
     std::vector<std::uint32_t> last_reply_;   // per state: that choice's reply to it
     std::vector<reply_key> sorted_, other_;   // scratch of same_as_earlier_choice
     std::unordered_map<std::uint64_t, std::uint32_t> choice_by_hash_;  // of the state being merged
+    std::vector<std::vector<reply_range>> templates_;  // per expander: where each template's replies lie
     std::uint64_t expanded_ = 0;
     std::uint64_t memory_limit_ = 0;
     std::chrono::steady_clock::time_point last_progress_ = std::chrono::steady_clock::now();

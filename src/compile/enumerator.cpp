@@ -160,6 +160,7 @@ void section_solver::workspace::trim() {
         return;
     // Residual ids change, so everything that refers to them goes too (prepare() runs again
     // before the next solve, see section_solver::prepare).
+    ++trims;
     residuals.resize(2);
     residual_ids.clear();
     for (residual_cache& c : by_known_values) c.clear();
@@ -562,18 +563,22 @@ bool section_solver::filter_early(workspace& ws, std::span<interval> slots, bool
     return true;
 }
 
-void section_solver::solve(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const {
-    if (ws.early_false) return;
+bool section_solver::specialize_late(workspace& ws, std::span<const interval> slots) const {
+    if (ws.early_false) return false;
     ws.late_active.clear();
     for (std::uint32_t partial : ws.late_partial) {
         const std::uint32_t r = late_residual_of(ws, partial, slots);
-        if (r == residual_false) return;
+        if (r == residual_false) return false;
         if (r != residual_true) ws.late_active.push_back(r);
     }
     ws.active.assign(ws.early_active.begin(), ws.early_active.end());
     ws.active.insert(ws.active.end(), ws.late_active.begin(), ws.late_active.end());
     std::sort(ws.active.begin(), ws.active.end());
     ws.active.erase(std::unique(ws.active.begin(), ws.active.end()), ws.active.end());
+    return true;
+}
+
+void section_solver::solve_specialized(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const {
     // The residuals determine the answer; many calls meet the same ones.
     if (ws.answers_on) {
         if (const auto* known = ws.answers.find(ws.active)) {

@@ -116,6 +116,8 @@ public:
         std::uint32_t intern(program&& p);
         /// Drops every cache once they hold too much; they only speed things up.
         void trim();
+        /// How often trim() dropped the caches: residual ids from before are void.
+        std::uint64_t trims = 0;
 
         struct code_hash {
             std::size_t operator()(const std::vector<instruction>& code) const;
@@ -177,7 +179,15 @@ public:
     /// Appends each solution to `out` as a packed partial state (layout.words words holding
     /// only the free variables). `slots` must hold single values for every slot a conjunct
     /// reads apart from the free ones, and the full domain for the free slots; it is left so.
-    void solve(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const;
+    void solve(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const {
+        if (specialize_late(ws, slots)) solve_specialized(ws, slots, out);
+    }
+
+    /// solve() in two steps: the residuals left once the late slots are known, in ws.active
+    /// (false: there is no solution, and ws.active is not set), which determine the solutions;
+    /// then the solutions.
+    bool specialize_late(workspace& ws, std::span<const interval> slots) const;
+    void solve_specialized(workspace& ws, std::span<interval> slots, std::vector<std::uint64_t>& out) const;
 
 private:
     struct conjunct_info {

@@ -26,6 +26,21 @@ compile_options every_variable() {
     o.drop_unread_variables = false;
     return o;
 }
+
+// The same game node for node: states and their values, choices, replies and goal edges.
+void require_same_game(const game& a, const game& b) {
+    REQUIRE(a.num_states() == b.num_states());
+    REQUIRE(a.num_replies() == b.num_replies());
+    for (node_id n = 0; n < a.num_nodes(); ++n) {
+        const bool same = a.is_choice(n) ? std::ranges::equal(a.replies(n), b.replies(n)) : std::ranges::equal(a.choices(n), b.choices(n));
+        REQUIRE(same);
+    }
+    for (node_id n = 0; n < a.num_states(); ++n) CHECK(values_of(a, n) == values_of(b, n));
+    for (player p : {player::env, player::sys}) {
+        REQUIRE(a.goals(p).size() == b.goals(p).size());
+        for (std::size_t goal = 0; goal < a.goals(p).size(); ++goal) REQUIRE(a.goals(p)[goal] == b.goals(p)[goal]);
+    }
+}
 }  // namespace
 
 TEST_CASE("an unconstrained game has every valuation, move and reply", "[compile]") {
@@ -199,15 +214,37 @@ TEST_CASE("the game does not depend on the number of threads", "[compile]") {
         compile_options all;
         all.threads = 0;
         all.serial_below_edges = serial_below_edges;
-        const game b = compile(s, all);
-        REQUIRE(a.num_states() == b.num_states());
-        REQUIRE(a.num_replies() == b.num_replies());
-        for (node_id n = 0; n < a.num_nodes(); ++n) {
-            const bool same = a.is_choice(n) ? std::ranges::equal(a.replies(n), b.replies(n))
-                                             : std::ranges::equal(a.choices(n), b.choices(n));
-            REQUIRE(same);
-        }
-        for (node_id n = 0; n < a.num_states(); ++n) CHECK(values_of(a, n) == values_of(b, n));
+        require_same_game(a, compile(s, all));
+    }
+}
+
+TEST_CASE("choices that copy an earlier choice's replies make the same game", "[compile]") {
+    // Every move x' gets the replies y' != x', with their step goals: the same for the same x'
+    // (and x, which a goal reads) from every state, so most choices copy an earlier one's.
+    const spec s = gr1x::test::parse_ok(R"([INPUT]
+x:0...7
+[OUTPUT]
+y:0...15
+[ENV_TRANS]
+x' != y
+[SYS_TRANS]
+y' != x'
+[ENV_LIVENESS]
+x' = 0 | x = 7
+[SYS_LIVENESS]
+y' = x' + 1
+)",
+                                        input_format::structuredslugs);
+    compile_options enumerated;
+    enumerated.threads = 1;
+    enumerated.reuse_replies = false;
+    const game a = compile(s, enumerated);
+    REQUIRE(a.num_replies() == (64 * 7 + 64 * 8) * 15);  // states with y < 8 have 7 moves
+    for (unsigned threads : {1U, 0U}) {
+        compile_options copied;
+        copied.threads = threads;
+        copied.serial_below_edges = 0;
+        require_same_game(a, compile(s, copied));
     }
 }
 
