@@ -215,16 +215,15 @@ public:
 private:
     // A choice's replies and their goal bits are determined by the move's stored values, the
     // residuals of SYS_TRANS once the move is known, and the residuals of the step goals.
-    // Choices that agree on those (in a gridworld, the robot's and the obstacles' positions
-    // after the move, reached from different states; 8 of 9 choices on gridworld_16) share a
-    // template, the first of them, whose replies the merge copies instead of enumerating them
-    // and looking each target up again. Not where an input is left out of the states: there
-    // the merge drops choices the same as an earlier one of their state, templates among them.
+    // Choices that agree on those, from different states, share a template: the first of them,
+    // whose replies the merge copies instead of enumerating them and looking each target up
+    // again (example_outermost_fixed_point_unrealizability: 18 872 choices, 122 templates, 43
+    // replies each; 33.4 -> 26.4 ms). Not where an input is left out of the states: there the
+    // merge drops choices the same as an earlier one of their state, templates among them.
     // A lookup and a copy cost about what enumerating a few replies does, so templates stay on
     // only where the choices of a trial save many: min_saved_replies per choice, counted as the
-    // hits times the replies per template (example_outermost_fixed_point_unrealizability: 0.9
-    // hits a choice, 43 replies a template, 36.3 -> 29.2 ms; gridworld_16: 0.8 of 4.4, and
-    // gridworld_8 took 3 % longer with them; arbiter_7 has no hits).
+    // hits times the replies per template (gridworld_16 saves 0.8 * 4.4, and gridworld_8 took
+    // 3 % longer with templates; arbiter_7 has no hits).
     std::uint32_t reply_template(std::span<const std::uint64_t> x) {
         key_.assign(choice_goals_.begin(), choice_goals_.end());
         for (std::uint32_t i = 0; i < x.size(); ++i) {
