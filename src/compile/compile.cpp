@@ -158,6 +158,20 @@ public:
             c_.load(slots_, s, 0, c_.inputs);
             c_.load(slots_, s, 0, c_.outputs);
             goals_.start_state();
+            moves_.clear();
+            c_.env_trans->prepare(*env_ws_, slots_);
+            c_.env_trans->solve(*env_ws_, slots_, moves_);
+            c_.sys_trans->prepare(*sys_ws_, slots_);
+            if (templates_on_) restart_stale_templates(e, k);
+            const std::uint32_t choices = static_cast<std::uint32_t>(moves_.size() / w);
+            if (c_.sys_trans->unsolvable(*sys_ws_)) {
+                // SYS_TRANS is false on the state itself: no move has a reply (networks.slugsin:
+                // 31 352 of 31 874 choices), and nothing reads a move's values.
+                e.choice_counts.push_back(choices);
+                e.reply_counts.insert(e.reply_counts.end(), choices, 0);
+                e.choice_templates.insert(e.choice_templates.end(), choices, no_template);
+                continue;
+            }
             state_goals_.resize(c_.step_goal_programs.size());
             goals_per_move_.clear();
             for (std::uint32_t g = 0; g < state_goals_.size(); ++g) {
@@ -166,16 +180,11 @@ public:
             }
             choice_goals_ = state_goals_;
             if (goals_per_move_.empty()) note_goal_outputs();
-            moves_.clear();
-            c_.env_trans->prepare(*env_ws_, slots_);
-            c_.env_trans->solve(*env_ws_, slots_, moves_);
-            c_.sys_trans->prepare(*sys_ws_, slots_);
-            if (templates_on_) restart_stale_templates(e, k);
             // When no SYS_TRANS conjunct reads the next inputs, all moves get the same replies,
             // and without step goals nothing reads a move's values.
             const bool replies_per_move = c_.sys_trans->reads_late_slots(*sys_ws_);
             const bool load_moves = replies_per_move || !goals_per_move_.empty();
-            e.choice_counts.push_back(static_cast<std::uint32_t>(moves_.size() / w));
+            e.choice_counts.push_back(choices);
             for (std::size_t m = 0; m < moves_.size(); m += w) {
                 const std::span<const std::uint64_t> x(moves_.data() + m, w);
                 if (load_moves) c_.load(slots_, x, c_.n, c_.inputs);

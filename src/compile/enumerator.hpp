@@ -175,6 +175,9 @@ public:
     /// Whether solve() reads the late slots after this prepare(); when not, every solve() until
     /// the next prepare() gives the same solutions.
     bool reads_late_slots(const workspace& ws) const { return !ws.late_partial.empty(); }
+    /// Whether a conjunct is false after this prepare() whatever the late and free slots hold:
+    /// then solve() finds nothing until the next prepare().
+    bool unsolvable(const workspace& ws) const { return ws.early_false; }
 
     /// Appends each solution to `out` as a packed partial state (layout.words words holding
     /// only the free variables). `slots` must hold single values for every slot a conjunct

@@ -134,6 +134,31 @@ a' -> FALSE
     CHECK(g.choices(state_with(g, {0, 1})).empty());
 }
 
+TEST_CASE("a state that SYS_TRANS rules out keeps its moves, each without a reply", "[compile]") {
+    // `!b` reads the current state only: from b = 1 the system has no reply to any move, while
+    // the moves from b = 0 keep their replies and step goal.
+    const game g = compile_text(R"([INPUT]
+a
+[OUTPUT]
+b
+[SYS_TRANS]
+!b
+[SYS_LIVENESS]
+a' & b'
+)",
+                                input_format::structuredslugs, every_variable());
+    REQUIRE(g.num_states() == 4);
+    for (node_id s = 0; s < g.num_states(); ++s) {
+        REQUIRE(g.choices(s).size() == 2);
+        for (node_id c : g.choices(s)) {
+            const auto targets = g.replies(c);
+            CHECK(targets.size() == (g.value(s, 1) == 1 ? 0U : 2U));
+            for (std::uint32_t k = 0; k < targets.size(); ++k)
+                CHECK(g.goals(player::sys)[0].contains(g.reply_edge(c, k)) == (g.value(targets[k], 0) == 1 && g.value(targets[k], 1) == 1));
+        }
+    }
+}
+
 TEST_CASE("liveness goals become sets of reply edges", "[compile]") {
     const game g = compile_text(R"([INPUT]
 a
