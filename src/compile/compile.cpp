@@ -419,9 +419,12 @@ private:
 
     // Whether to hand the rest of a level, `left` states, to the pipeline (a level can switch
     // halfway: the game is the same either way). Not while the game is small (small_game_edges),
-    // nor for what fits in one batch: there a pipeline costs more than it saves.
+    // nor for what fits in one batch: there a pipeline costs more than it saves. Replies copied
+    // from a template do not count: they cost next to nothing, and the pipeline's expanders
+    // would start without the templates (example_outermost_fixed_point_unrealizability, 0.8 M
+    // edges of which 4 % enumerated: 30.3 ms on 2 threads against 27.9 on one).
     bool pipeline_pays(std::uint32_t left) const {
-        return options_.threads != 1 && left > batch_states && edges_built() >= options_.serial_below_edges;
+        return options_.threads != 1 && left > batch_states && edges_built() - copied_replies_ >= options_.serial_below_edges;
     }
 
     template <class Batch>
@@ -475,6 +478,7 @@ private:
                 if (tmpl != no_template && tmpl % 2 == 1) {
                     const reply_range from = templates[tmpl / 2];
                     check_edge_capacity(from.end - from.begin);
+                    copied_replies_ += from.end - from.begin;
                     for (std::size_t r = from.begin; r < from.end; ++r) {
                         reply_targets_.push_back(reply_targets_[r]);
                         for (std::vector<bool>& bits : step_bits_) bits.push_back(bits[r]);
@@ -731,6 +735,7 @@ private:
     std::vector<reply_key> sorted_, other_;   // scratch of same_as_earlier_choice
     std::unordered_map<std::uint64_t, std::uint32_t> choice_by_hash_;  // of the state being merged
     std::vector<std::vector<reply_range>> templates_;  // per expander: where each template's replies lie
+    std::uint64_t copied_replies_ = 0;                  // from templates
     std::uint64_t expanded_ = 0;
     std::uint64_t memory_limit_ = 0;
     std::chrono::steady_clock::time_point last_progress_ = std::chrono::steady_clock::now();

@@ -74,9 +74,6 @@ auto* numbers_of(Numbers& n) {
     else return n.n32.data();
 }
 
-// Below this many states a level is swept on one thread.
-constexpr std::size_t parallel_level = 4096;
-
 // Sweeps scratch.frontier level by level. visit(policy, t, level, out) inspects the
 // predecessors of a state t that joined at `level` and appends the states that join next.
 // Returns the number of levels swept.

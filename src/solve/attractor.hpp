@@ -15,6 +15,10 @@
 
 namespace gr1x::detail {
 
+/// Below this many states a level is swept on one thread (and a set of fewer than four times
+/// as many is visited on one).
+inline constexpr std::size_t parallel_level = 4096;
+
 /// One number per node, as narrow as the game allows (see counter_bytes): only the vector of
 /// that width is sized. Several sweeps run at once, each with its own numbers: narrow ones keep
 /// them small next to the game.

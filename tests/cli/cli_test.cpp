@@ -118,6 +118,12 @@ TEST_CASE("small games and one-thread runs do not start TBB", "[cli]") {
     CHECK_FALSE(starts_tbb("--threads 2 " + lift(8)));
     CHECK_FALSE(starts_tbb("--threads 1 " + lift(9)));
     CHECK(starts_tbb("--threads 2 " + lift(9)));
+    // 354 k edges, but nearly all of them copied from a few choices' replies (no work for the
+    // build's pipeline), and 640 states and one goal (nothing for the solve to run in parallel).
+    const std::string few_states =
+        write_temp("few_states.structuredslugs",
+                   "[INPUT]\nx:0...7\n[OUTPUT]\ny:0...79\n[ENV_TRANS]\nx' != x & x' != y\n[SYS_TRANS]\ny' != x'\n");
+    CHECK_FALSE(starts_tbb("--threads 2 " + few_states));
 }
 
 TEST_CASE("check --max-states stops with exit 3 and says how far it got", "[cli]") {
