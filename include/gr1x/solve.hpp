@@ -37,7 +37,9 @@ struct solve_options {
     init_mode init = init_mode::ae;
     unsigned threads = 0;  ///< 0 = all cores
     /// A game with fewer edges than this is solved on the calling thread alone, without TBB (as
-    /// every game is on one thread); 0 = use TBB whatever the size.
+    /// every game is on one thread), and so is one where nothing could run in parallel: fewer
+    /// states than a level split over threads needs (4 096), at most one system goal and one
+    /// environment goal that not every step meets. 0 = use TBB whatever the game.
     std::uint64_t serial_below_edges = small_game_edges;
     /// Stop as soon as the initial condition is lost (Z only shrinks, so the verdict is
     /// then known); the winning region is left as an over-approximation.

@@ -32,8 +32,10 @@ std::vector<std::uint32_t> assumptions_that_matter(const game& g) {
 // on the VM of bench/README.md: example_outermost_fixed_point_unrealizability (2 928 states,
 // 0.8 M edges, one goal, lost at once) took 2.1 ms to solve on 2 threads, 0.4 ms on one.
 bool solved_serially(const game& g, const solve_options& o) {
-    if (o.threads == 1 || g.num_edges() < o.serial_below_edges) return true;
-    return g.num_states() < detail::parallel_level && g.goals(player::sys).size() < 2 && assumptions_that_matter(g).size() < 2;
+    if (o.threads == 1) return true;
+    if (o.serial_below_edges == 0) return false;
+    return g.num_edges() < o.serial_below_edges ||
+           (g.num_states() < detail::parallel_level && g.goals(player::sys).size() < 2 && assumptions_that_matter(g).size() < 2);
 }
 
 // TBB runs no more threads than cores, whatever the arena's slots.
