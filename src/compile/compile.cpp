@@ -50,12 +50,10 @@ struct expansion {
     // made the batch (then it lists no replies here), 2t when it makes template t, no_template
     // otherwise (see expander::reply_template).
     std::vector<std::uint32_t> choice_templates;
-    std::vector<std::uint32_t> template_restarts;  // the states before which that expander's templates start anew
     std::uint32_t expander = 0;
 
     std::uint64_t memory_bytes() const {
-        return 4 * (choice_counts.capacity() + reply_counts.capacity() + choice_templates.capacity() +
-                    template_restarts.capacity()) +
+        return 4 * (choice_counts.capacity() + reply_counts.capacity() + choice_templates.capacity()) +
                8 * (targets.capacity() + target_hashes.capacity()) +
                step_goal_bits.capacity() / 8;
     }
@@ -67,11 +65,13 @@ struct expansion {
         target_hashes.clear();
         step_goal_bits.clear();
         choice_templates.clear();
-        template_restarts.clear();
     }
 };
 
 constexpr std::uint32_t no_template = ~std::uint32_t{0};
+
+// Whether a choice_templates entry says the choice copies a template's replies.
+constexpr bool copies_template(std::uint32_t t) { return t != no_template && t % 2 == 1; }
 
 // Step goals are partially evaluated once per state, and again once per move where they read
 // the next inputs, so that each reply only evaluates what depends on the next outputs (often
@@ -162,7 +162,7 @@ public:
             c_.env_trans->prepare(*env_ws_, slots_);
             c_.env_trans->solve(*env_ws_, slots_, moves_);
             c_.sys_trans->prepare(*sys_ws_, slots_);
-            if (templates_on_) restart_stale_templates(e, k);
+            if (templates_on_) restart_stale_templates();
             const std::uint32_t choices = static_cast<std::uint32_t>(moves_.size() / w);
             if (c_.sys_trans->unsolvable(*sys_ws_)) {
                 // SYS_TRANS is false on the state itself: no move has a reply (networks.slugsin:
@@ -198,7 +198,7 @@ public:
                 }
                 const std::uint32_t t = solvable_ && templates_on_ ? reply_template(x) : no_template;
                 e.choice_templates.push_back(t);
-                if (t != no_template && t % 2 == 1) {
+                if (copies_template(t)) {
                     e.reply_counts.push_back(0);
                     if (load_moves) c_.forget(slots_, c_.n, c_.inputs);
                     continue;
@@ -257,13 +257,12 @@ private:
 
     // Templates are keyed by residual ids, which lapse when a cache is trimmed: they start anew
     // then, and when there are many.
-    void restart_stale_templates(expansion& e, std::uint32_t state) {
+    void restart_stale_templates() {
         if (sys_ws_->trims == seen_trims_ && goals_.resets() == seen_resets_ && next_template_ < max_templates) return;
         templates_.clear();
         next_template_ = 0;
         seen_trims_ = sys_ws_->trims;
         seen_resets_ = goals_.resets();
-        e.template_restarts.push_back(state);
     }
 
     bool reads_next_input(const program& p) const {
@@ -464,18 +463,16 @@ private:
         std::size_t choice = 0, reply = 0, bit = 0;
         const std::size_t nbits = step_bits_.size();
         if (templates_.size() <= e.expander) templates_.resize(e.expander + 1);
+        // An expander's batches are merged in the order it made them, so the choice that makes a
+        // template is merged before every choice that copies it, also once the expander has
+        // started its templates anew and hands out the same ids again.
         std::vector<reply_range>& templates = templates_[e.expander];
-        std::size_t restart = 0;
         for (std::uint32_t k = 0; k < e.state_count; ++k) {
-            if (restart < e.template_restarts.size() && e.template_restarts[restart] == k) {
-                templates.clear();
-                ++restart;
-            }
             const std::uint32_t first_choice = static_cast<std::uint32_t>(parts_.reply_begin.size() - 1);
             for (std::uint32_t ch = 0; ch < e.choice_counts[k]; ++ch, ++choice) {
                 const std::uint32_t tmpl = e.choice_templates[choice];
                 const std::size_t begin = reply_targets_.size();
-                if (tmpl != no_template && tmpl % 2 == 1) {
+                if (copies_template(tmpl)) {
                     const reply_range from = templates[tmpl / 2];
                     check_edge_capacity(from.end - from.begin);
                     copied_replies_ += from.end - from.begin;
