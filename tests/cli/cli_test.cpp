@@ -159,6 +159,30 @@ TEST_CASE("check exits 3 with a message, not a crash, when memory runs out", "[c
 #endif
 }
 
+TEST_CASE("gr1x advises its heap, and nothing else below it, for transparent huge pages", "[cli]") {
+#if defined(__SANITIZE_ADDRESS__)
+    WARN("skipped: sanitizer builds keep their own operator new (tools/gr1x/huge_pages.cpp)");
+#else
+    if (!std::filesystem::exists("/sys/kernel/mm/transparent_hugepage")) {
+        WARN("skipped: this kernel has no transparent huge pages");
+        return;
+    }
+    // `play --json` waits for its first request once it has printed the game: then its mappings
+    // (name and VmFlags, "hg" for MADV_HUGEPAGE) are read, and closing its input ends it.
+    const std::string dir = std::filesystem::temp_directory_path() / "gr1x_cli_test_thp";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directory(dir);
+    const auto r = run_process("(cd " + dir + " && mkfifo in && { " + gr1x_cli + " play --json " + specs +
+                               "/slugs/ring40.structuredslugs < in > out & } ; pid=$!; exec 3> in; i=0; "
+                               "while [ ! -s out ] && [ $i -lt 600 ]; do sleep 0.1; i=$((i+1)); done; "
+                               "awk '/^[0-9a-f]+-[0-9a-f]+ /{name=$6} /^VmFlags:.* hg/{print name \"|\"}' /proc/$pid/smaps; "
+                               "exec 3>&-; wait $pid)");
+    CHECK(r.exit_code == 0);
+    CHECK(r.out.find("[heap]|") != std::string::npos);
+    CHECK(r.out.find("/") == std::string::npos);  // no mapping of a file: the executable, libraries
+#endif
+}
+
 TEST_CASE("check -o writes the result atomically and leaves the file alone on failure", "[cli]") {
     const std::string out = "/tmp/gr1x_cli_test_result.json";
     std::remove(out.c_str());

@@ -1,4 +1,5 @@
 #include "common.hpp"
+#include "huge_pages.hpp"
 
 #include <fmt/core.h>
 
@@ -207,13 +208,18 @@ int run_command(const std::function<int()>& body) {
     // By default glibc raises this threshold up to 32 MiB as large blocks are freed, and then
     // the builder's freed arrays stay in the heap beside the game: peak RSS on gridworld_40
     // (15 M edges, 2 threads) was 16.0-16.5 bytes per edge, with this 15.6-15.8.
-    mallopt(M_MMAP_THRESHOLD, 1 << 20);
+    mallopt(M_MMAP_THRESHOLD, static_cast<int>(own_mapping_from));
     // Freed memory at the top of the heap stays there for the next blocks: by default glibc gives
     // back all over 128 KiB, and the solver's bit sets of every iteration (336 KiB each on
     // gridworld_40) were mapped afresh each time, where a fresh page costs about 20 microseconds
     // (bench/README.md): gridworld_40 0.87 -> 0.74 s, peak RSS the same. The builder still
     // trims before the game's arrays are allocated (compile.cpp, release_freed_memory).
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    // The heaps grow in large steps that operator new advises for huge pages (huge_pages.cpp),
+    // unless the address space is limited (ulimit -v), where each step would count against it.
+    rlimit address_space{};
+    if (getrlimit(RLIMIT_AS, &address_space) == 0 && address_space.rlim_cur == RLIM_INFINITY)
+        mallopt(M_TOP_PAD, static_cast<int>(heap_step));
 #endif
     try {
         return body();
