@@ -25,3 +25,10 @@ target_link_libraries(machine_bench PRIVATE gr1x::gr1x CLI11::CLI11 fmt::fmt gr1
 # analyze_bench: diagnosis time (findings, cores, explanations) per spec.
 add_executable(analyze_bench analyze_bench.cpp)
 target_link_libraries(analyze_bench PRIVATE gr1x::gr1x CLI11::CLI11 fmt::fmt gr1x_build_flags)
+
+# The runner itself, on the bundled slugs specs: three runs each, every verdict decided.
+if(GR1X_BUILD_TESTS AND TARGET gr1x)
+  add_test(NAME gr1x_bench_runs COMMAND gr1x_bench --runs 3 ${PROJECT_SOURCE_DIR}/specs/slugs)
+  set_tests_properties(gr1x_bench_runs PROPERTIES
+    PASS_REGULAR_EXPRESSION "3 runs each \\(the row of median wall time\\).*2 specs: 2 realizable, 0 unrealizable, 0 limit, 0 timeout, 0 error")
+endif()

@@ -61,6 +61,7 @@ constexpr double gr1x_fast_seconds = 0.020;
 struct options {
     std::string gr1x = GR1X_BENCH_DEFAULT_GR1X;
     double timeout = 60;
+    unsigned runs = 1;
     std::string init = "ae";
     std::optional<std::string> threads;
     std::optional<std::string> max_memory;
@@ -92,6 +93,12 @@ void add_options(CLI::App& app, options& o) {
                            : "not a positive number of seconds: '" + v + "'";
             },
             "POSITIVE");
+    app.add_option("--runs", o.runs,
+                   "runs of each spec; its row is the run of median wall time (a run that decides nothing ends "
+                   "the series)")
+        ->type_name("N")
+        ->capture_default_str()
+        ->check(CLI::Range(1U, 1000U));
     app.add_option("--init", o.init, "initial-state semantics passed to gr1x")
         ->capture_default_str()
         ->check(CLI::IsMember({"ae", "all"}));
@@ -425,6 +432,30 @@ row make_row(const spec_file& spec, const child_result& c, double timeout) {
     return r;
 }
 
+bool decided(const row& r) { return r.verdict == outcome::yes || r.verdict == outcome::no; }
+
+// The row of the run of median wall time among o.runs runs of `argv` (for an even count, the
+// faster of the middle two). A run that decides nothing (limit, timeout, error) is the row at
+// once, and so is a verdict that differs from the first run's, as an error: gr1x's verdict does
+// not depend on the run.
+row median_run(const spec_file& spec, const std::vector<std::string>& argv, const options& o) {
+    std::vector<row> runs;
+    for (unsigned k = 0; k < o.runs; ++k) {
+        row r = make_row(spec, run_child(argv, o.timeout), o.timeout);
+        if (!decided(r)) return r;
+        if (!runs.empty() && r.verdict != runs.front().verdict) {
+            r.note = fmt::format("run {} said {}, run 1 said {}", k + 1, r.verdict_text, runs.front().verdict_text);
+            r.verdict = outcome::error;
+            r.verdict_text = "error (runs differ)";
+            r.internal_failure = true;
+            return r;
+        }
+        runs.push_back(std::move(r));
+    }
+    std::sort(runs.begin(), runs.end(), [](const row& a, const row& b) { return a.wall_s < b.wall_s; });
+    return std::move(runs[(runs.size() - 1) / 2]);
+}
+
 // ---------------------------------------------------------------------------------------
 // Output.
 
@@ -526,9 +557,10 @@ int run(const options& o) {
     const table out(o.markdown, columns);
 
     const std::string settings =
-        fmt::format("gr1x_bench: {} specs, gr1x = {}, --init {}, --threads {}, --max-memory {}, timeout {:g} s",
+        fmt::format("gr1x_bench: {} specs, gr1x = {}, --init {}, --threads {}, --max-memory {}, timeout {:g} s, "
+                    "{} run{} each{}",
                     specs.size(), o.gr1x, o.init, o.threads.value_or("default"), o.max_memory.value_or("default"),
-                    o.timeout);
+                    o.timeout, o.runs, o.runs == 1 ? "" : "s", o.runs == 1 ? "" : " (the row of median wall time)");
     std::puts(o.markdown ? ("*" + settings + "*\n").c_str() : (settings + "\n").c_str());
     out.header();
 
@@ -537,8 +569,7 @@ int run(const options& o) {
         std::vector<std::string> argv = {o.gr1x, "check", spec.path.string(), "--json", "--quiet", "--init", o.init};
         if (o.threads) argv.insert(argv.end(), {"--threads", *o.threads});
         if (o.max_memory) argv.insert(argv.end(), {"--max-memory", *o.max_memory});
-        const child_result c = run_child(argv, o.timeout);
-        row r = make_row(spec, c, o.timeout);
+        row r = median_run(spec, argv, o);
         if (expected) {
             const expectation* e = find_expectation(*expected, spec.path);
             if (e) {
@@ -548,8 +579,7 @@ int run(const options& o) {
                 r.expected = "?";
             }
             const bool known = r.expected == "yes" || r.expected == "no";
-            const bool decided = r.verdict == outcome::yes || r.verdict == outcome::no;
-            r.match = known && decided ? ((r.expected == "yes") == (r.verdict == outcome::yes) ? "MATCH" : "MISMATCH")
+            r.match = known && decided(r) ? ((r.expected == "yes") == (r.verdict == outcome::yes) ? "MATCH" : "MISMATCH")
                                        : "-";
         }
         std::vector<std::string> cells = {r.file, r.verdict_text};
@@ -599,7 +629,7 @@ int run(const options& o) {
             else ++unknown;
             if (r.slugs_seconds && *r.slugs_seconds < slugs_fast_seconds && known) {
                 ++fast;
-                if (r.verdict == outcome::yes || r.verdict == outcome::no) {
+                if (decided(r)) {
                     ++fast_decided;
                     if (r.wall_s < gr1x_fast_seconds) ++fast_quick;
                     fast_slowest = std::max(fast_slowest, r.wall_s);
