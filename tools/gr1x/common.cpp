@@ -204,10 +204,11 @@ std::uint64_t peak_rss_kib() {
 
 int run_command(const std::function<int()>& body) {
 #ifdef __GLIBC__
-    // Blocks of 1 MiB and more get mappings of their own, so that freeing one gives it back.
-    // By default glibc raises this threshold up to 32 MiB as large blocks are freed, and then
-    // the builder's freed arrays stay in the heap beside the game: peak RSS on gridworld_40
-    // (15 M edges, 2 threads) was 16.0-16.5 bytes per edge, with this 15.6-15.8.
+    // Large blocks get mappings of their own, so that freeing one gives it back. By default glibc
+    // raises this threshold up to 32 MiB as large blocks are freed, and then the builder's freed
+    // arrays stay in the heap beside the game: peak RSS on gridworld_40 (15 M edges, 2 threads)
+    // was 16.0-16.5 bytes per edge, with a fixed 1 MiB 15.6-15.8. (operator new maps its own
+    // blocks of this size, huge_pages.cpp.)
     mallopt(M_MMAP_THRESHOLD, static_cast<int>(own_mapping_from));
     // Freed memory at the top of the heap stays there for the next blocks: by default glibc gives
     // back all over 128 KiB, and the solver's bit sets of every iteration (336 KiB each on

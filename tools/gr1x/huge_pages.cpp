@@ -4,10 +4,13 @@
 // The game's arrays and the builder's buffers are written right after they are allocated, and
 // where the first touch of a 4 KiB page is expensive (on the 2-core VM of bench/README.md, about
 // 15 microseconds a page) those faults cost more than the work.
-// - Blocks of 2 MiB and more start on a 2 MiB boundary, and their whole 2 MiB ranges are advised
-//   (their tail is never rounded up to a huge page): example_outermost_fixed_point_unrealizability
-//   (0.8 M edges) took 90 -> 59 ms and 4 400 -> 2 100 page faults, gridworld_40 (15 M edges)
-//   2.41 -> 1.92 s.
+// - Blocks of own_mapping_from (2 MiB) and more get mappings of their own, mapped here and not by
+//   glibc: glibc would carve them from the top of its heaps whenever they fit there, and these
+//   grow in large steps (below), so a freed block would stay in the heap (gridworld_28's peak RSS
+//   15.3 -> 17.2 bytes per edge). They start on a 2 MiB boundary, and their whole 2 MiB ranges
+//   are advised (the tail is never rounded up to a huge page):
+//   example_outermost_fixed_point_unrealizability (0.8 M edges) took 90 -> 59 ms and
+//   4 400 -> 2 100 page faults, gridworld_40 (15 M edges) 2.41 -> 1.92 s.
 // - Smaller blocks come from glibc's heaps: the main one, which grows with brk, and one per
 //   thread arena, a 64 MiB-aligned reservation of 64 MiB (glibc's HEAP_MAX_SIZE on 64-bit
 //   systems) that grows inside. Each is advised as it grows, and they grow in steps of
@@ -22,10 +25,12 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <mutex>
 #include <new>
 
 #if !defined(__SANITIZE_ADDRESS__)
@@ -42,9 +47,9 @@ void advise(std::uintptr_t from, std::uintptr_t to) {
 
 std::uintptr_t address(const void* p) { return reinterpret_cast<std::uintptr_t>(p); }
 
-// The main heap lies below the brk, which only grows (run_command keeps freed memory in the
-// heap); the thread arenas' heaps are mapped above it. Zero until the first block: the heap up to
-// there (static initialization) is left alone, as below it may lie the executable's own data.
+// The main heap lies below the brk; the thread arenas' heaps are mapped above it. Zero until the
+// first block: the heap up to there (static initialization) is left alone, as below it may lie
+// the executable's own data.
 constinit std::atomic<std::uintptr_t> main_heap_advised_to{0};
 
 void advise_heap_of(const void* block) {
@@ -55,8 +60,10 @@ void advise_heap_of(const void* block) {
             main_heap_advised_to.compare_exchange_strong(from, (brk + huge_page - 1) & ~(huge_page - 1));
             return;
         }
+        // The brk comes down where the builder trims the heap (compile.cpp): what grows back is
+        // advised anew.
         const std::uintptr_t to = brk & ~(huge_page - 1);
-        if (to > from && main_heap_advised_to.compare_exchange_strong(from, to)) advise(from, to);
+        if (to != from && main_heap_advised_to.compare_exchange_strong(from, to) && to > from) advise(from, to);
         return;
     }
     // A thread keeps to its arena, so one advice per thread and heap.
@@ -68,18 +75,65 @@ void advise_heap_of(const void* block) {
     }
 }
 
-void* allocate(std::size_t size) {
-    if (size >= huge_page) {
-        void* block = nullptr;
-        if (posix_memalign(&block, huge_page, size) != 0) return nullptr;
-        advise(address(block), address(block) + (size & ~(huge_page - 1)));
-        return block;
+// The blocks mapped here, to tell them from glibc's when they are freed: only blocks that start
+// on a 2 MiB boundary are looked up, and few blocks are this large, so a short list does.
+class own_mappings {
+public:
+    void* map(std::size_t size) {
+        const std::uintptr_t length = (size + page - 1) & ~(page - 1);
+        void* mapped = mmap(nullptr, length + huge_page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        if (mapped == MAP_FAILED) return nullptr;
+        // Keep the 2 MiB-aligned part.
+        const std::uintptr_t from = address(mapped), to = from + length + huge_page;
+        const std::uintptr_t block = (from + huge_page - 1) & ~(huge_page - 1);
+        if (block > from) munmap(mapped, block - from);
+        if (to > block + length) munmap(reinterpret_cast<void*>(block + length), to - (block + length));
+        const std::scoped_lock hold(lock_);
+        if (count_ == blocks_.size()) {
+            munmap(reinterpret_cast<void*>(block), length);
+            return nullptr;
+        }
+        blocks_[count_++] = {block, length};
+        advise(block, block + (length & ~(huge_page - 1)));
+        return reinterpret_cast<void*>(block);
     }
+
+    /// Unmaps `block` if it was mapped here.
+    bool unmap(void* block) {
+        if ((address(block) & (huge_page - 1)) != 0) return false;
+        const std::scoped_lock hold(lock_);
+        for (std::size_t k = 0; k < count_; ++k) {
+            if (blocks_[k].start != address(block)) continue;
+            munmap(block, blocks_[k].length);
+            blocks_[k] = blocks_[--count_];
+            return true;
+        }
+        return false;
+    }
+
+private:
+    static constexpr std::uintptr_t page = 4096;
+    struct mapping {
+        std::uintptr_t start = 0, length = 0;
+    };
+    std::mutex lock_;
+    std::array<mapping, 4096> blocks_{};  // when all are taken, glibc maps the blocks
+    std::size_t count_ = 0;
+};
+
+constinit own_mappings big_blocks;
+
+void* allocate(std::size_t size) {
+    if (size >= gr1x::cli::own_mapping_from)
+        if (void* block = big_blocks.map(size)) return block;
     void* block = std::malloc(size == 0 ? 1 : size);
-    // Blocks from 1 MiB get mappings of their own (run_command sets M_MMAP_THRESHOLD), and
-    // a mapping of less than 2 MiB cannot hold a huge page.
+    // (A large block that glibc maps when all own mappings are taken lies in no heap.)
     if (block != nullptr && size < gr1x::cli::own_mapping_from) advise_heap_of(block);
     return block;
+}
+
+void release(void* block) {
+    if (!big_blocks.unmap(block)) std::free(block);
 }
 
 }  // namespace
@@ -93,7 +147,7 @@ void* operator new(std::size_t size) {
     }
 }
 
-void operator delete(void* block) noexcept { std::free(block); }
-void operator delete(void* block, std::size_t) noexcept { std::free(block); }
+void operator delete(void* block) noexcept { release(block); }
+void operator delete(void* block, std::size_t) noexcept { release(block); }
 
 #endif

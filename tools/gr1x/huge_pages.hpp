@@ -6,8 +6,9 @@
 
 namespace gr1x::cli {
 
-/// Blocks of this size and more get mappings of their own (M_MMAP_THRESHOLD).
-inline constexpr std::size_t own_mapping_from = std::size_t{1} << 20;
+/// Blocks of this size and more get mappings of their own: operator new maps them itself, and
+/// glibc maps the blocks that other code mallocs (M_MMAP_THRESHOLD) when its heap has no room.
+inline constexpr std::size_t own_mapping_from = std::size_t{2} << 20;
 
 /// The heaps grow by this much at least (M_TOP_PAD): whole huge pages, and a thread arena's heap
 /// (64 MiB) writable all at once, so that huge_pages.cpp can advise it in one call.
