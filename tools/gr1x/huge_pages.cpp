@@ -47,6 +47,10 @@ void advise(std::uintptr_t from, std::uintptr_t to) {
 
 std::uintptr_t address(const void* p) { return reinterpret_cast<std::uintptr_t>(p); }
 
+// `unit` is a power of two.
+constexpr std::uintptr_t align_down(std::uintptr_t x, std::uintptr_t unit) { return x & ~(unit - 1); }
+constexpr std::uintptr_t align_up(std::uintptr_t x, std::uintptr_t unit) { return align_down(x + unit - 1, unit); }
+
 // The main heap lies below the brk; the thread arenas' heaps are mapped above it. Zero until the
 // first block: the heap up to there (static initialization) is left alone, as below it may lie
 // the executable's own data.
@@ -57,18 +61,18 @@ void advise_heap_of(const void* block) {
     if (address(block) < brk) {
         std::uintptr_t from = main_heap_advised_to.load(std::memory_order_relaxed);
         if (from == 0) {
-            main_heap_advised_to.compare_exchange_strong(from, (brk + huge_page - 1) & ~(huge_page - 1));
+            main_heap_advised_to.compare_exchange_strong(from, align_up(brk, huge_page));
             return;
         }
         // The brk comes down where the builder trims the heap (compile.cpp): what grows back is
         // advised anew.
-        const std::uintptr_t to = brk & ~(huge_page - 1);
+        const std::uintptr_t to = align_down(brk, huge_page);
         if (to != from && main_heap_advised_to.compare_exchange_strong(from, to) && to > from) advise(from, to);
         return;
     }
     // A thread keeps to its arena, so one advice per thread and heap.
     thread_local std::uintptr_t advised_heap = 0;
-    const std::uintptr_t heap = address(block) & ~(thread_heap_span - 1);
+    const std::uintptr_t heap = align_down(address(block), thread_heap_span);
     if (heap != advised_heap) {
         advise(heap, heap + thread_heap_span);
         advised_heap = heap;
@@ -80,12 +84,12 @@ void advise_heap_of(const void* block) {
 class own_mappings {
 public:
     void* map(std::size_t size) {
-        const std::uintptr_t length = (size + page - 1) & ~(page - 1);
+        const std::uintptr_t length = align_up(size, page);
         void* mapped = mmap(nullptr, length + huge_page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
         if (mapped == MAP_FAILED) return nullptr;
         // Keep the 2 MiB-aligned part.
         const std::uintptr_t from = address(mapped), to = from + length + huge_page;
-        const std::uintptr_t block = (from + huge_page - 1) & ~(huge_page - 1);
+        const std::uintptr_t block = align_up(from, huge_page);
         if (block > from) munmap(mapped, block - from);
         if (to > block + length) munmap(reinterpret_cast<void*>(block + length), to - (block + length));
         const std::scoped_lock hold(lock_);
@@ -94,13 +98,13 @@ public:
             return nullptr;
         }
         blocks_[count_++] = {block, length};
-        advise(block, block + (length & ~(huge_page - 1)));
+        advise(block, block + align_down(length, huge_page));
         return reinterpret_cast<void*>(block);
     }
 
     /// Unmaps `block` if it was mapped here.
     bool unmap(void* block) {
-        if ((address(block) & (huge_page - 1)) != 0) return false;
+        if (align_down(address(block), huge_page) != address(block)) return false;
         const std::scoped_lock hold(lock_);
         for (std::size_t k = 0; k < count_; ++k) {
             if (blocks_[k].start != address(block)) continue;
