@@ -11,13 +11,14 @@
 /// reply). A step of the play is one reply edge, so the liveness goals, which are
 /// predicates over steps, are sets of reply edges.
 ///
-/// A state's choices are consecutive node ids, and each choice has one state: those edges are
-/// two offset tables (choices per state, state per choice). The reply edges are stored in
-/// Boost's bidirectional compressed_sparse_row_graph with 32-bit indices, over all nodes, its
-/// edge index being the reply id; it is filled in place from the builder's arrays, and
-/// successor and predecessor lists are exposed as spans over its arrays. Keeping the choice
-/// edges out of it saves 8 bytes per choice node (its column, backward column and backward edge
-/// id, less the state of each choice) and keeps Boost's arrays to the edges the sweeps read.
+/// A choice node is the environment's move as the system sees it: its replies and the goals
+/// they meet. States whose moves lead to the same replies share one choice node (a robot's
+/// moves, for one, rarely depend on where the robot is): the state -> choice edges are an
+/// offset table per state and, backward, the states of each choice, and a choice node may have
+/// many. The reply edges are stored in Boost's bidirectional compressed_sparse_row_graph with
+/// 32-bit indices, over all nodes, its edge index being the reply id; it is filled in place
+/// from the builder's arrays, and successor and predecessor lists are exposed as spans over its
+/// arrays. Keeping the choice edges out of it keeps Boost's arrays to the edges the sweeps read.
 
 #include <gr1x/spec.hpp>
 #include <gr1x/state_set.hpp>
@@ -25,7 +26,6 @@
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 
 #include <cstdint>
-#include <ranges>
 #include <span>
 #include <string>
 #include <utility>
@@ -36,8 +36,6 @@ namespace gr1x {
 using node_id = std::uint32_t;
 /// Index of a reply edge (choice -> state), counted from 0.
 using reply_id = std::uint32_t;
-/// Consecutive node ids (a state's choices).
-using node_range = std::ranges::iota_view<node_id, node_id>;
 
 /// compile and solve handle games with fewer edges than this on the calling thread alone,
 /// without starting TBB: its start costs a process about 3 ms, and in such a game a second thread
@@ -92,7 +90,10 @@ struct initial_states {
 struct game_parts {
     state_layout layout;
     std::vector<std::uint64_t> packed_states;  ///< layout.words words per state
-    std::vector<std::uint32_t> choice_begin;   ///< per state, size states+1: its choices, in order
+    std::vector<std::uint32_t> choice_begin;   ///< per state, size states+1: where its choices start in state_choices
+    /// The choices (numbered from 0) of each state, in order, without repeats within a state;
+    /// empty: each state has choices of its own, consecutive (state_choices[k] = k).
+    std::vector<std::uint32_t> state_choices;
     std::vector<std::uint32_t> reply_begin;    ///< per choice, size choices+1: its reply edges
     std::vector<node_id> reply_target;         ///< per reply edge: the target state
     gr1x::initial_states initial;
@@ -103,7 +104,7 @@ struct game_parts {
 class game {
 public:
     /// The reply edges (choice -> state) over all nodes; edge index = reply id. The state ->
-    /// choice edges are not in it (see choices() and owner()).
+    /// choice edges are not in it (see choices() and owners()).
     using graph_type = boost::compressed_sparse_row_graph<boost::bidirectionalS, void, void, boost::no_property,
                                                           std::uint32_t, std::uint32_t>;
 
@@ -115,33 +116,32 @@ public:
     std::uint32_t num_states() const { return num_states_; }
     std::uint32_t num_choices() const { return num_choices_; }
     std::uint32_t num_nodes() const { return num_states_ + num_choices_; }
-    /// Reply edges; every choice node has exactly one incoming edge besides.
+    /// Reply edges (choice -> state).
     std::uint32_t num_replies() const { return num_replies_; }
-    std::uint64_t num_edges() const { return std::uint64_t{num_choices_} + num_replies_; }
+    /// State -> choice edges and reply edges.
+    std::uint64_t num_edges() const { return std::uint64_t{num_choice_edges()} + num_replies_; }
 
     bool is_choice(node_id n) const { return n >= num_states_; }
 
-    /// The choice nodes of state s (its legal environment moves); empty: the environment is
-    /// deadlocked.
-    node_range choices(node_id s) const {
-        return node_range(num_states_ + choice_begin_[s], num_states_ + choice_begin_[s + 1]);
+    /// The choice nodes of state s (its legal environment moves, those with the same replies
+    /// once); empty: the environment is deadlocked.
+    std::span<const node_id> choices(node_id s) const {
+        return std::span<const node_id>(choice_nodes_).subspan(choice_begin_[s], choice_begin_[s + 1] - choice_begin_[s]);
     }
+    /// State -> choice edges.
+    std::uint32_t num_choice_edges() const { return static_cast<std::uint32_t>(choice_nodes_.size()); }
     /// The targets of choice c (its legal system replies); empty: the system is deadlocked.
     std::span<const node_id> replies(node_id c) const {
         return std::span<const node_id>(out_targets() + out_offsets()[c], out_offsets()[c + 1] - out_offsets()[c]);
     }
-    /// The reply edges of all of state s's choices, [first, last): a state's choices are
-    /// consecutive, and so are each choice's replies.
-    std::pair<reply_id, reply_id> state_replies(node_id s) const {
-        return {out_offsets()[num_states_ + choice_begin_[s]], out_offsets()[num_states_ + choice_begin_[s + 1]]};
-    }
     /// Reply edge id of the i-th reply of choice c.
     reply_id reply_edge(node_id c, std::uint32_t i) const { return out_offsets()[c] + i; }
-    /// The state a choice node belongs to.
-    node_id owner(node_id c) const { return owners_[c - num_states_]; }
-    /// owner() of every choice, indexed by c - num_states() (for loops that keep its address).
-    const node_id* owners() const { return owners_.data(); }
-    /// The forward arrays, for the same loops: choice c's replies are the reply edges
+    /// The states that have choice c, ascending.
+    std::span<const node_id> owners(node_id c) const {
+        const std::uint32_t k = c - num_states_;
+        return std::span<const node_id>(owner_nodes_).subspan(owner_begin_[k], owner_begin_[k + 1] - owner_begin_[k]);
+    }
+    /// The forward arrays, for loops that keep their addresses: choice c's replies are the reply edges
     /// out_offsets()[c] .. out_offsets()[c + 1] - 1, going to out_targets()[e].
     const std::uint32_t* out_offsets() const { return graph_.m_forward.m_rowstart.data(); }
     const node_id* out_targets() const { return graph_.m_forward.m_column.data(); }
@@ -170,6 +170,7 @@ public:
     std::size_t memory_bytes() const;
 
 private:
+    void build_choice_edges(game_parts& p);
     void build_graph(game_parts& p);
 
     state_layout layout_;
@@ -177,8 +178,10 @@ private:
     std::uint32_t num_states_ = 0;
     std::uint32_t num_choices_ = 0;
     std::uint32_t num_replies_ = 0;
-    std::vector<std::uint32_t> choice_begin_;  ///< per state, size states+1: its choices, from 0
-    std::vector<node_id> owners_;              ///< per choice: its state
+    std::vector<std::uint32_t> choice_begin_;  ///< per state, size states+1: where its choices start in choice_nodes_
+    std::vector<node_id> choice_nodes_;        ///< per state -> choice edge: the choice's node id
+    std::vector<std::uint32_t> owner_begin_;   ///< per choice, size choices+1: where its states start in owner_nodes_
+    std::vector<node_id> owner_nodes_;         ///< per state -> choice edge, by choice: the state
     graph_type graph_;
     gr1x::initial_states initial_;
     std::vector<bit_set> env_goals_;

@@ -148,7 +148,7 @@ public:
           env_ws_(c.env_trans->make_workspace()),
           sys_ws_(c.sys_trans->make_workspace()),
           goals_(c),
-          templates_on_(reuse_replies && !c.drops_input) {}
+          templates_on_(reuse_replies) {}
 
     void expand(expansion& e) {
         e.expander = index_;
@@ -209,7 +209,6 @@ public:
                     replies_known_ = true;
                 }
                 e.reply_counts.push_back(static_cast<std::uint32_t>(replies_.size() / w));
-                if (t != no_template) template_replies_ += replies_.size() / w;
                 for (std::size_t r = 0; r < replies_.size(); r += w) {
                     const std::size_t at = e.targets.size();
                     for (std::uint32_t i = 0; i < w; ++i) e.targets.push_back((x[i] | replies_[r + i]) & c_.stored_mask[i]);
@@ -224,15 +223,12 @@ public:
 private:
     // A choice's replies and their goal bits are determined by the move's stored values, the
     // residuals of SYS_TRANS once the move is known, and the residuals of the step goals.
-    // Choices that agree on those, from different states, share a template: the first of them,
-    // whose replies the merge copies instead of enumerating them and looking each target up
-    // again (example_outermost_fixed_point_unrealizability: 18 872 choices, 122 templates, 43
-    // replies each; 33.4 -> 26.4 ms). Not where an input is left out of the states: there the
-    // merge drops choices the same as an earlier one of their state, templates among them.
-    // A lookup and a copy cost about what enumerating a few replies does, so templates stay on
-    // only where the choices of a trial save many: min_saved_replies per choice, counted as the
-    // hits times the replies per template (gridworld_16 saves 0.8 * 4.4, and gridworld_8 took
-    // 3 % longer with templates; arbiter_7 has no hits).
+    // Choices that agree on those, from different states, share a
+    // template: the first of them, whose choice node the merge gives the others, without
+    // enumerating their replies (example_outermost_fixed_point_unrealizability: 18 872
+    // choices, 122 templates). A lookup costs about what enumerating a few replies does, so
+    // templates stay on only where at least one lookup in min_hit_share of a trial hits
+    // (arbiter_7 has no hits).
     std::uint32_t reply_template(std::span<const std::uint64_t> x) {
         key_.assign(choice_goals_.begin(), choice_goals_.end());
         for (std::uint32_t i = 0; i < x.size(); ++i) {
@@ -242,10 +238,7 @@ private:
         }
         key_.insert(key_.end(), sys_ws_->active.begin(), sys_ws_->active.end());
         const auto* known = templates_.find(key_);
-        if (++template_lookups_ == template_trial) {
-            const std::uint64_t templates = template_trial - template_hits_;
-            templates_on_ = template_hits_ * template_replies_ >= min_saved_replies * template_trial * templates;
-        }
+        if (++template_lookups_ == template_trial) templates_on_ = template_hits_ * min_hit_share >= template_trial;
         if (known) {
             ++template_hits_;
             return 2 * static_cast<std::uint32_t>((*known)[0]) + 1;
@@ -290,8 +283,8 @@ private:
     }
 
     static constexpr std::uint64_t max_templates = std::uint64_t{1} << 16;
-    static constexpr std::uint64_t template_trial = 64;
-    static constexpr std::uint64_t min_saved_replies = 8;  // per choice of the trial
+    static constexpr std::uint64_t template_trial = 4096;
+    static constexpr std::uint64_t min_hit_share = 16;
 
     std::uint32_t index_;
     const compiled_spec& c_;
@@ -307,8 +300,7 @@ private:
     bool templates_on_;
     detail::words_by_ids templates_;  // the template id by key_
     std::vector<std::uint32_t> key_;
-    std::uint64_t next_template_ = 0, seen_trims_ = 0, seen_resets_ = 0, template_lookups_ = 0, template_hits_ = 0,
-                  template_replies_ = 0;  // of the templates made
+    std::uint64_t next_template_ = 0, seen_trims_ = 0, seen_resets_ = 0, template_lookups_ = 0, template_hits_ = 0;
 };
 
 // glibc keeps freed blocks of the heap mapped (the 4 MiB chunks of the reply array among them,
@@ -418,12 +410,13 @@ private:
 
     // Whether to hand the rest of a level, `left` states, to the pipeline (a level can switch
     // halfway: the game is the same either way). Not while the game is small (small_game_edges),
-    // nor for what fits in one batch: there a pipeline costs more than it saves. Replies copied
-    // from a template do not count: they cost next to nothing, and the pipeline's expanders
-    // would start without the templates (example_outermost_fixed_point_unrealizability, 0.8 M
-    // edges of which 4 % enumerated: 30.3 ms on 2 threads against 27.9 on one).
+    // nor for what fits in one batch: there a pipeline costs more than it saves. What counts is
+    // the replies and choices enumerated: a template's copies cost next to nothing, and the
+    // pipeline's expanders would start without the templates
+    // (example_outermost_fixed_point_unrealizability, 0.8 M edges of which 4 % enumerated: 30.3
+    // ms on 2 threads against 27.9 on one).
     bool pipeline_pays(std::uint32_t left) const {
-        return options_.threads != 1 && left > batch_states && edges_built() - copied_replies_ >= options_.serial_below_edges;
+        return options_.threads != 1 && left > batch_states && enumerated_ >= options_.serial_below_edges;
     }
 
     template <class Batch>
@@ -466,26 +459,22 @@ private:
         // An expander's batches are merged in the order it made them, so the choice that makes a
         // template is merged before every choice that copies it, also once the expander has
         // started its templates anew and hands out the same ids again.
-        std::vector<reply_range>& templates = templates_[e.expander];
+        std::vector<std::uint32_t>& templates = templates_[e.expander];
         for (std::uint32_t k = 0; k < e.state_count; ++k) {
-            const std::uint32_t first_choice = static_cast<std::uint32_t>(parts_.reply_begin.size() - 1);
             for (std::uint32_t ch = 0; ch < e.choice_counts[k]; ++ch, ++choice) {
                 const std::uint32_t tmpl = e.choice_templates[choice];
-                const std::size_t begin = reply_targets_.size();
                 if (copies_template(tmpl)) {
-                    const reply_range from = templates[tmpl / 2];
-                    check_edge_capacity(from.end - from.begin);
-                    copied_replies_ += from.end - from.begin;
-                    for (std::size_t r = from.begin; r < from.end; ++r) {
-                        reply_targets_.push_back(reply_targets_[r]);
-                        for (std::vector<bool>& bits : step_bits_) bits.push_back(bits[r]);
-                    }
-                    parts_.reply_begin.push_back(static_cast<std::uint32_t>(reply_targets_.size()));
+                    // The same replies as the template's choice: where choices are shared that
+                    // one, as a lookup of its replies would find.
+                    const std::uint32_t made = templates[tmpl / 2];
+                    add_to_state(share_ ? note_shared(made) : copy_choice(made));
                     continue;
                 }
                 const std::uint32_t replies = e.reply_counts[choice];
                 check_edge_capacity(replies);
+                enumerated_ += replies + 1;
                 ++serial_;
+                const std::size_t begin = reply_targets_.size();
                 for (std::uint32_t r = 0; r < replies; ++r, ++reply, bit += nbits) {
                     // Hide the table's cache misses: start loading a few replies ahead.
                     if (reply + prefetch_distance < e.target_hashes.size()) table_.prefetch(e.target_hashes[reply + prefetch_distance]);
@@ -503,18 +492,14 @@ private:
                     reply_targets_.push_back(t);
                     for (std::size_t g = 0; g < nbits; ++g) step_bits_[g].push_back(e.step_goal_bits[bit + g]);
                 }
-                if (c_.drops_input && same_as_earlier_choice(first_choice, begin)) {
-                    reply_targets_.truncate(begin);
-                    for (auto& bits : step_bits_) bits.resize(begin);
-                    continue;
-                }
+                const std::uint32_t id = share_ ? shared_choice(begin) : new_choice();
                 if (tmpl != no_template) {
                     if (templates.size() <= tmpl / 2) templates.resize(tmpl / 2 + 1);
-                    templates[tmpl / 2] = {static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(reply_targets_.size())};
+                    templates[tmpl / 2] = id;
                 }
-                parts_.reply_begin.push_back(static_cast<std::uint32_t>(reply_targets_.size()));
+                add_to_state(id);
             }
-            parts_.choice_begin.push_back(static_cast<std::uint32_t>(parts_.reply_begin.size() - 1));
+            parts_.choice_begin.push_back(static_cast<std::uint32_t>(state_choices_.size()));
             ++expanded_;
         }
         const std::uint64_t replies_per_state = std::max<std::uint64_t>(1, e.target_hashes.size() / std::max(1U, e.state_count));
@@ -525,10 +510,6 @@ private:
         report_progress(false);
     }
 
-    struct reply_range {
-        std::uint32_t begin = 0, end = 0;  // in reply_targets_
-    };
-
     // Whether the reply whose step goal bits start at bits[from] meets the same goals as reply r
     // kept. Only where goals read variables the states leave out can replies to one state differ.
     bool meets_goals_of(std::size_t r, const std::vector<bool>& bits, std::size_t from) const {
@@ -538,54 +519,86 @@ private:
         return true;
     }
 
-    // Whether the replies just added from `begin` on make the same edges as an earlier choice
-    // of the state being merged: then the two moves are interchangeable. Choices are told apart
-    // by a hash of their sorted edges (target, and a hash of the goal bits where they can
-    // differ), checked exactly on a match.
-    bool same_as_earlier_choice(std::uint32_t first_choice, std::size_t begin) {
-        if (first_choice + 1 == parts_.reply_begin.size()) choice_by_hash_.clear();
-        auto sorted_edges = [&](std::size_t from, std::size_t to, std::vector<reply_key>& out) {
-            out.clear();
-            for (std::size_t r = from; r < to; ++r) out.push_back({reply_targets_[r], goal_hash(r), r});
-            std::sort(out.begin(), out.end(), [](const reply_key& a, const reply_key& b) {
-                return std::pair(a.target, a.goals) < std::pair(b.target, b.goals);
-            });
-        };
-        sorted_edges(begin, reply_targets_.size(), sorted_);
-        std::uint64_t h = sorted_.size();
-        for (const reply_key& k : sorted_) h = detail::mix(detail::mix(h, k.target), k.goals);
-        auto [it, fresh] = choice_by_hash_.try_emplace(h, static_cast<std::uint32_t>(parts_.reply_begin.size() - 1));
-        if (fresh) return false;
-        sorted_edges(parts_.reply_begin[it->second], parts_.reply_begin[it->second + 1], other_);
-        return std::equal(sorted_.begin(), sorted_.end(), other_.begin(), other_.end(), [&](const reply_key& a, const reply_key& b) {
-            return a.target == b.target && same_goals(a.reply, b.reply);
-        });
+    std::uint32_t choices_made() const { return static_cast<std::uint32_t>(parts_.reply_begin.size() - 1); }
+
+    // A choice of the replies added since the last one was made.
+    std::uint32_t new_choice() {
+        parts_.reply_begin.push_back(static_cast<std::uint32_t>(reply_targets_.size()));
+        listed_by_.push_back(0);
+        return choices_made() - 1;
     }
 
-    struct reply_key {
-        node_id target;
-        std::uint64_t goals;  // goal_hash
-        std::size_t reply;
-    };
-
-    // A hash of the step goal bits of reply r kept, where replies can differ in them.
-    std::uint64_t goal_hash(std::size_t r) const {
-        std::uint64_t h = 0;
-        if (c_.replies_differ_in_goals)
-            for (const auto& bits : step_bits_) h = detail::mix(h, bits[r]);
-        return h;
+    // A new choice with the replies of choice `from`.
+    std::uint32_t copy_choice(std::uint32_t from) {
+        const std::uint32_t begin = parts_.reply_begin[from], end = parts_.reply_begin[from + 1];
+        check_edge_capacity(end - begin);
+        for (std::uint32_t r = begin; r < end; ++r) {
+            reply_targets_.push_back(reply_targets_[r]);
+            for (std::vector<bool>& bits : step_bits_) bits.push_back(bits[r]);
+        }
+        return new_choice();
     }
 
-    // Whether replies r1 and r2 kept meet the same goals.
-    bool same_goals(std::size_t r1, std::size_t r2) const {
-        if (!c_.replies_differ_in_goals) return true;
-        return std::all_of(step_bits_.begin(), step_bits_.end(), [&](const auto& bits) { return bits[r1] == bits[r2]; });
+    // The choice whose replies (targets and goals) are those added from `begin` on: an earlier
+    // one with the same, whose replies are then taken back, or a new one. Choices are found by a
+    // hash of their replies and compared exactly, in the order of the merge, so the game does not
+    // depend on the threads, nor on which choices the expanders' templates caught.
+    std::uint32_t shared_choice(std::size_t begin) {
+        std::uint64_t h = reply_targets_.size() - begin;
+        for (std::size_t r = begin; r < reply_targets_.size(); ++r) {
+            h = detail::mix(h, reply_targets_[r]);
+            for (const std::vector<bool>& bits : step_bits_) h = detail::mix(h, bits[r]);
+        }
+        const auto [first, last] = choice_by_replies_.equal_range(h);
+        for (auto it = first; it != last; ++it)
+            if (same_replies(it->second, begin)) {
+                reply_targets_.truncate(begin);
+                for (std::vector<bool>& bits : step_bits_) bits.resize(begin);
+                return note_shared(it->second);
+            }
+        const std::uint32_t id = new_choice();
+        choice_by_replies_.emplace(h, id);
+        note_lookup(false);
+        return id;
     }
 
-    std::uint64_t edges_built() const { return reply_targets_.size() + parts_.reply_begin.size() - 1; }
+    bool same_replies(std::uint32_t c, std::size_t begin) const {
+        const std::uint32_t from = parts_.reply_begin[c], to = parts_.reply_begin[c + 1];
+        if (to - from != reply_targets_.size() - begin) return false;
+        for (std::size_t k = 0; k < to - from; ++k) {
+            if (reply_targets_[from + k] != reply_targets_[begin + k]) return false;
+            for (const std::vector<bool>& bits : step_bits_)
+                if (bits[from + k] != bits[begin + k]) return false;
+        }
+        return true;
+    }
+
+    std::uint32_t note_shared(std::uint32_t c) {
+        note_lookup(true);
+        return c;
+    }
+
+    // Sharing stays on where at least one choice in min_shared_part of a trial is shared: the
+    // lookups cost time and the table memory (arbiter_7 shares none).
+    void note_lookup(bool shared) {
+        shared_ += shared;
+        if (++lookups_ != share_trial || shared_ * min_shared_part >= share_trial) return;
+        share_ = false;
+        detail::release(choice_by_replies_);
+    }
+
+    // Lists choice c among the choices of the state being merged, once.
+    void add_to_state(std::uint32_t c) {
+        const std::uint64_t state = expanded_ + 1;
+        if (listed_by_[c] == state) return;
+        listed_by_[c] = static_cast<std::uint32_t>(state);
+        state_choices_.push_back(c);
+    }
+
+    std::uint64_t edges_built() const { return reply_targets_.size() + state_choices_.size(); }
 
     void check_edge_capacity(std::uint64_t replies) const {
-        const std::uint64_t edges = reply_targets_.size() + parts_.reply_begin.size() + replies;
+        const std::uint64_t edges = reply_targets_.size() + std::max<std::uint64_t>(state_choices_.size(), parts_.reply_begin.size()) + replies + 1;
         if (edges + table_.size() >= (std::uint64_t{1} << 32) - 1)
             throw limit_error("edge limit reached: the game has more than 2^32 nodes and edges; " +
                               std::to_string(table_.size()) + " states built");
@@ -595,16 +608,19 @@ private:
         const std::uint64_t states = table_.size();
         const std::uint64_t choices = parts_.reply_begin.size();
         const std::uint64_t replies = reply_targets_.size();
-        // The peak comes when the graph is built: its 12 bytes per reply edge and 12 per node
-        // (two row starts, a choice's state, a state's first choice), the builder's offset
-        // tables and the packed states; the index of states is gone by then. Until then the
-        // batches' buffers (as big as when each was last merged), the templates and the level's
-        // copy count too.
+        const std::uint64_t choice_edges = state_choices_.size();
+        // The peak comes when the graph is built: its 12 bytes per reply edge, 8 per state ->
+        // choice edge (the choice, and backward the state), 8 per node (two row starts) and 4 per
+        // choice (where its states start), the builder's offset tables and the packed states; the
+        // index of states is gone by then. Until then the batches' buffers (as big as when each
+        // was last merged), the templates, the table of shared choices, the level's copy and the
+        // merge's marks per choice count too.
         const std::uint64_t batches = std::accumulate(ring_bytes_.begin(), ring_bytes_.end(), std::uint64_t{0});
         std::uint64_t templates = 0;
-        for (const auto& t : templates_) templates += sizeof(reply_range) * t.capacity();
+        for (const auto& t : templates_) templates += sizeof(std::uint32_t) * t.capacity();
+        const std::uint64_t sharing = shared_choice_entry_bytes * choice_by_replies_.size() + sizeof(std::uint32_t) * listed_by_.capacity();
         return table_.memory_bytes() + 4 * (states + choices) + replies * step_bits_.size() / 8 + 12 * replies +
-               12 * (states + choices) + batches + templates + 8 * frontier_.capacity();
+               8 * choice_edges + 8 * (states + choices) + 4 * choices + batches + templates + sharing + 8 * frontier_.capacity();
     }
 
     void check_memory() const {
@@ -639,22 +655,15 @@ private:
                     out.emplace_back(replies, g.code.is_constant(true));
                     continue;
                 }
-                const bool target = g.kind == goal_program::reads::target;
-                const bit_set holds = per_state(g.code, states, target ? c_.n : 0);
+                // The others read the target (see compiled_spec).
+                const bit_set holds = on_next_state(g.code, states);
                 bit_set edges(replies);
-                for (node_id s = 0; s < states; ++s) {
-                    const std::uint32_t first = parts_.reply_begin[parts_.choice_begin[s]];
-                    const std::uint32_t last = parts_.reply_begin[parts_.choice_begin[s + 1]];
-                    if (!target) {
-                        if (holds.contains(s)) edges.insert_range(first, last);  // a state's replies are consecutive
-                        continue;
-                    }
-                    for (std::uint32_t r = first; r < last; ++r)
-                        if (holds.contains(reply_targets_[r])) edges.insert(r);
-                }
+                for (std::size_t r = 0; r < replies; ++r)
+                    if (holds.contains(reply_targets_[r])) edges.insert(r);
                 out.push_back(std::move(edges));
             }
         }
+        parts_.state_choices = std::move(state_choices_);
         const std::uint64_t edges = edges_built();
         reply_targets_.move_into(parts_.reply_target);
         if (edges >= trim_from_edges) release_freed_memory();
@@ -672,14 +681,13 @@ private:
         detail::release(frontier_);
         detail::release(last_serial_);
         detail::release(last_reply_);
-        detail::release(sorted_);
-        detail::release(other_);
-        detail::release(choice_by_hash_);
         detail::release(templates_);
+        detail::release(choice_by_replies_);
+        detail::release(listed_by_);
     }
 
-    // The goal evaluated on every state, read as the current (offset 0) or next (offset n) values.
-    bit_set per_state(const program& code, std::uint32_t states, std::uint32_t offset) const {
+    // The goal over next values evaluated on every state.
+    bit_set on_next_state(const program& code, std::uint32_t states) const {
         bit_set holds(states);
         const std::uint32_t w = c_.layout.words;
         auto evaluate = [&](std::uint32_t from_word, std::uint32_t to_word) {
@@ -688,8 +696,8 @@ private:
             for (std::uint32_t word = from_word; word != to_word; ++word)
                 for (std::uint32_t s = word * 64; s < std::min(states, word * 64 + 64); ++s) {
                     const std::span<const std::uint64_t> packed(parts_.packed_states.data() + std::size_t{s} * w, w);
-                    c_.load(slots, packed, offset, c_.inputs);
-                    c_.load(slots, packed, offset, c_.outputs);
+                    c_.load(slots, packed, c_.n, c_.inputs);
+                    c_.load(slots, packed, c_.n, c_.outputs);
                     if (eval.evaluate(code, slots) == detail::bool_true) holds.insert(s);
                 }
         };
@@ -729,10 +737,17 @@ private:
     std::uint32_t serial_ = 0;               // numbers the choices, for reply deduplication
     std::vector<std::uint32_t> last_serial_;  // per state: the last choice that reached it
     std::vector<std::uint32_t> last_reply_;   // per state: that choice's reply to it
-    std::vector<reply_key> sorted_, other_;   // scratch of same_as_earlier_choice
-    std::unordered_map<std::uint64_t, std::uint32_t> choice_by_hash_;  // of the state being merged
-    std::vector<std::vector<reply_range>> templates_;  // per expander: where each template's replies lie
-    std::uint64_t copied_replies_ = 0;                  // from templates
+    std::vector<std::vector<std::uint32_t>> templates_;  // per expander: the choice of each template
+    std::vector<std::uint32_t> state_choices_;           // per state -> choice edge: the choice
+    std::vector<std::uint32_t> listed_by_;               // per choice: 1 + the last state that lists it
+    std::unordered_multimap<std::uint64_t, std::uint32_t> choice_by_replies_;  // hash of its replies -> choice
+    bool share_ = true;              // whether choices with the same replies are shared
+    std::uint64_t lookups_ = 0, shared_ = 0;  // of choices, in the sharing trial
+    std::uint64_t enumerated_ = 0;  // replies and choices enumerated (not copied from templates)
+    static constexpr std::uint64_t share_trial = std::uint64_t{1} << 16;
+    static constexpr std::uint64_t min_shared_part = 8;
+    // A node of choice_by_replies_ (hash, choice and link, rounded up by malloc) and its bucket.
+    static constexpr std::uint64_t shared_choice_entry_bytes = 48;
     std::uint64_t expanded_ = 0;
     std::uint64_t memory_limit_ = 0;
     std::chrono::steady_clock::time_point last_progress_ = std::chrono::steady_clock::now();

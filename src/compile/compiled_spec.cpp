@@ -6,24 +6,27 @@
 namespace gr1x::detail {
 namespace {
 
-goal_program classify(program code, std::uint32_t num_vars) {
-    goal_program g{goal_program::reads::step, std::move(code)};
-    const auto& sup = g.code.support;
-    if (sup.empty())
-        g.kind = goal_program::reads::nothing;
-    else if (sup.back() < num_vars)
-        g.kind = goal_program::reads::source;
-    else if (sup.front() >= num_vars)
-        g.kind = goal_program::reads::target;
-    return g;
-}
-
 // The program read on the next state: each current slot v becomes n + v.
 program on_next_state(program p, std::uint32_t num_vars) {
     for (instruction& in : p.code)
         if (in.op == opcode::load) in.a += num_vars;
     for (slot_id& slot : p.support) slot += num_vars;
     return p;
+}
+
+// A goal on the current state alone is read on the next state (see compiled_spec's constructor).
+goal_program classify(program code, std::uint32_t num_vars) {
+    goal_program g{goal_program::reads::step, std::move(code)};
+    const auto& sup = g.code.support;
+    if (sup.empty()) {
+        g.kind = goal_program::reads::nothing;
+    } else if (sup.back() < num_vars) {
+        g.code = on_next_state(std::move(g.code), num_vars);
+        g.kind = goal_program::reads::target;
+    } else if (sup.front() >= num_vars) {
+        g.kind = goal_program::reads::target;
+    }
+    return g;
 }
 
 }  // namespace
@@ -58,11 +61,13 @@ compiled_spec::compiled_spec(const spec& s, bool drop_unread) : layout(s.variabl
     // Replies are enumerated once per move: what reads only the state is prepared per state.
     sys_trans = solver(section::sys_trans, slots_of(outputs, true), slots_of(inputs, true));
     // A goal on the current state alone holds infinitely often on a play exactly when it holds
-    // infinitely often on the next state. So a goal that reads a variable which neither the
-    // transitions nor a goal over the whole step read now is moved to the next state, and the
-    // goals on next values of such variables are evaluated on each reply edge, from the step's
-    // values: the states need not hold those variables (patrol: the sensors its assumption
-    // reads). Strategies read the goals from here too (stepper), so they follow the same steps.
+    // infinitely often on the next state. So every such goal is moved to the next state: then
+    // a step's goals depend on the move and the reply alone, not on the state they leave, and
+    // states can share choice nodes (see game.hpp). The goals on next values of variables which
+    // neither the transitions nor a goal over the whole step read are evaluated on each reply
+    // edge, from the step's values: the states need not hold those variables (patrol: the
+    // sensors its assumption reads). Strategies read the goals from here too (stepper), so they
+    // follow the same steps.
     const section liveness[2] = {section::env_liveness, section::sys_liveness};
     for (int p = 0; p < 2; ++p) {
         for (const conjunct& c : s[liveness[p]]) goals[p].push_back(classify(compile_formula(s.exprs, c.formula, n), n));
@@ -78,10 +83,6 @@ compiled_spec::compiled_spec(const spec& s, bool drop_unread) : layout(s.variabl
     };
     for (auto& player_goals : goals)
         for (goal_program& g : player_goals) {
-            if (g.kind == goal_program::reads::source && !reads_kept(g.code.support, 0)) {
-                g.code = on_next_state(std::move(g.code), n);
-                g.kind = goal_program::reads::target;
-            }
             if (g.kind == goal_program::reads::target && drop_unread && !reads_kept(g.code.support, n)) g.kind = goal_program::reads::step;
             if (g.kind != goal_program::reads::step) continue;
             step_goal_programs.push_back(g.code);

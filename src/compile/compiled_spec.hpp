@@ -16,10 +16,11 @@
 
 namespace gr1x::detail {
 
-// A liveness goal is a predicate over a step (s, x', y'). Most read only the source state
-// or only the target state; those are evaluated once per state, not once per edge.
+// A liveness goal is a predicate over a step (s, x', y'). Most read only the target state
+// (those on the source state are moved there); those are evaluated once per state, not once
+// per edge.
 struct goal_program {
-    enum class reads { nothing, source, target, step } kind;
+    enum class reads { nothing, target, step } kind;
     program code;
 };
 

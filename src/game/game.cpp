@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <numeric>
 #include <utility>
 
 namespace gr1x {
@@ -45,10 +46,12 @@ game::game(game_parts&& p) : layout_(std::move(p.layout)) {
     const std::size_t states = p.choice_begin.size() - 1;
     const std::size_t choices = p.reply_begin.size() - 1;
     const std::size_t replies = p.reply_target.size();
-    require(states + choices < (std::size_t{1} << 32) && choices + replies < (std::size_t{1} << 32),
+    const std::size_t choice_edges = p.state_choices.empty() ? choices : p.state_choices.size();
+    require(states + choices < (std::size_t{1} << 32) && choice_edges + replies < (std::size_t{1} << 32),
             "more than 2^32 nodes or edges");
-    require(is_offset_table(p.choice_begin, choices), "choice_begin");
+    require(is_offset_table(p.choice_begin, choice_edges), "choice_begin");
     require(is_offset_table(p.reply_begin, replies), "reply_begin");
+    for (std::uint32_t c : p.state_choices) require(c < choices, "state choice out of range");
     require(p.packed_states.size() == states * layout_.words, "packed_states size");
     for (node_id t : p.reply_target) require(t < states, "reply target out of range");
     for (node_id s : p.initial.states) require(s < states, "initial state out of range");
@@ -63,19 +66,40 @@ game::game(game_parts&& p) : layout_(std::move(p.layout)) {
     initial_ = std::move(p.initial);
     env_goals_ = std::move(p.env_goals);
     sys_goals_ = std::move(p.sys_goals);
+    build_choice_edges(p);
     build_graph(p);
+}
+
+// The state -> choice edges as node ids, and backward, the states of each choice (a counting
+// sort by choice, in state order).
+void game::build_choice_edges(game_parts& p) {
+    choice_begin_ = std::move(p.choice_begin);
+    if (p.state_choices.empty()) {
+        p.state_choices.resize(num_choices_);
+        std::iota(p.state_choices.begin(), p.state_choices.end(), 0U);
+    }
+    choice_nodes_ = std::move(p.state_choices);
+    for (node_id& c : choice_nodes_) c += num_states_;
+    detail::reserve_mapped(owner_begin_, std::size_t{num_choices_} + 1);
+    owner_begin_.assign(std::size_t{num_choices_} + 1, 0);
+    for (node_id c : choice_nodes_) ++owner_begin_[c - num_states_ + 1];
+    for (std::uint32_t k = 0; k < num_choices_; ++k) owner_begin_[k + 1] += owner_begin_[k];
+    detail::reserve_mapped(owner_nodes_, choice_nodes_.size());
+    owner_nodes_.resize(choice_nodes_.size());
+    std::vector<std::uint32_t> cursor(owner_begin_.begin(), owner_begin_.end() - 1);
+    for (node_id s = 0; s < num_states_; ++s)
+        for (std::uint32_t e = choice_begin_[s]; e < choice_begin_[s + 1]; ++e) {
+            const std::uint32_t k = choice_nodes_[e] - num_states_;
+            // The sweeps count a state's choices: one listed twice would never be counted down.
+            require(cursor[k] == owner_begin_[k] || owner_nodes_[cursor[k] - 1] != s, "a choice repeated in a state");
+            owner_nodes_[cursor[k]++] = s;
+        }
 }
 
 // The parts are already in CSR order: choice c's replies go to its targets. The backward
 // arrays list, per node, the sources and reply ids of its in-edges in forward order, as
 // Boost's own constructor does.
 void game::build_graph(game_parts& p) {
-    choice_begin_ = std::move(p.choice_begin);
-    detail::reserve_mapped(owners_, num_choices_);
-    owners_.resize(num_choices_);
-    for (node_id s = 0; s < num_states_; ++s)
-        std::fill(owners_.begin() + choice_begin_[s], owners_.begin() + choice_begin_[s + 1], s);
-
     const std::uint32_t nodes = num_nodes();
     auto& f = graph_.m_forward;
     detail::reserve_mapped(f.m_rowstart, std::size_t{nodes} + 1);
@@ -122,7 +146,8 @@ std::span<const reply_id> game::replies_by_target() const { return graph_.m_back
 
 std::size_t game::memory_bytes() const {
     auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-    std::size_t total = bytes(packed_states_) + bytes(choice_begin_) + bytes(owners_) +
+    std::size_t total = bytes(packed_states_) + bytes(choice_begin_) + bytes(choice_nodes_) + bytes(owner_begin_) +
+                        bytes(owner_nodes_) +
                         bytes(graph_.m_forward.m_rowstart) + bytes(graph_.m_forward.m_column) +
                         bytes(graph_.m_backward.m_rowstart) + bytes(graph_.m_backward.m_column) +
                         bytes(graph_.m_backward.m_edge_properties) + bytes(initial_.states) + bytes(initial_.group_begin);

@@ -174,24 +174,26 @@ bit_set deadlock_losing_with(const game& g, std::vector<std::uint32_t>& level, s
     const node_id first_choice = g.num_states();
     bit_set lose(g.num_states());
     scratch.frontier.clear();
-    for (node_id s = 0; s < g.num_states(); ++s)
-        for (node_id c : g.choices(s)) {
-            const auto replies = static_cast<std::uint32_t>(g.replies(c).size());
-            counter[c - first_choice] = static_cast<Counter>(replies);
-            if (replies == 0 && sequential::claim(lose, s)) {
-                scratch.frontier.push_back(s);
-                if (!level.empty()) level[s] = 0;
-            }
-        }
+    for (node_id c = first_choice; c < g.num_nodes(); ++c) {
+        const auto replies = static_cast<std::uint32_t>(g.replies(c).size());
+        counter[c - first_choice] = static_cast<Counter>(replies);
+        if (replies == 0)
+            for (node_id s : g.owners(c))
+                if (sequential::claim(lose, s)) {
+                    scratch.frontier.push_back(s);
+                    if (!level.empty()) level[s] = 0;
+                }
+    }
+    std::sort(scratch.frontier.begin(), scratch.frontier.end());
     sweep_levels(g, scratch, stats, [&](auto policy, node_id t, std::uint32_t round, std::vector<node_id>& out) {
         using P = decltype(policy);
         for (node_id c : g.predecessors(t))
-            if (P::decrement_to_zero(counter[c - first_choice])) {
-                const node_id s = g.owner(c);
-                if (!P::claim(lose, s)) continue;
-                if (!level.empty()) level[s] = round + 1;
-                out.push_back(s);
-            }
+            if (P::decrement_to_zero(counter[c - first_choice]))
+                for (node_id s : g.owners(c)) {
+                    if (!P::claim(lose, s)) continue;
+                    if (!level.empty()) level[s] = round + 1;
+                    out.push_back(s);
+                }
     });
     std::fill(counter, counter + g.num_choices(), Counter{0});  // back to the pool as it came
     return lose;
@@ -205,16 +207,11 @@ bit_set goal_attractor_with(const game& g, const bit_set& z, const bit_set& goal
     bit_set good_choice(g.num_choices());
     std::fill(rank.begin(), rank.end(), no_rank);
     scratch.frontier.clear();
-    std::uint64_t visits = 0;
+    std::uint64_t visits = mark_goal_choices(g, goal, z, good_choice);
     z.for_each([&](std::size_t s) {
         std::uint32_t pending = 0;
-        for (node_id c : g.choices(static_cast<node_id>(s))) {
-            visits += g.replies(c).size();
-            if (meets_goal_in(g, c, goal, z))
-                good_choice.insert(c - first_choice);
-            else
-                ++pending;
-        }
+        for (node_id c : g.choices(static_cast<node_id>(s))) pending += !good_choice.contains(c - first_choice);
+        visits += g.choices(static_cast<node_id>(s)).size();
         counter[s] = static_cast<Counter>(pending);
         if (pending == 0) {
             reached.insert(s);
@@ -229,19 +226,19 @@ bit_set goal_attractor_with(const game& g, const bit_set& z, const bit_set& goal
         std::uint64_t* const good = good_choice.words().data();
         std::uint64_t* const joined = reached.words().data();
         const std::uint64_t* const in_z = z.words().data();
-        const node_id* const owner_of = g.owners();
         Counter* const counts = counter;
         const node_id choice_base = first_choice;
         for (node_id c : g.predecessors(t)) {
             const node_id k = c - choice_base;
-            // Most replies lead into a choice already counted; skip them before the owner's
+            // Most replies lead into a choice already counted; skip them before the owners'
             // lookup, which reads at random.
-            if (P::contains(good, k)) continue;
-            const node_id s = owner_of[k];
-            if (!bit_set::contains(in_z, s) || P::contains(joined, s) || !P::claim(good, k)) continue;
-            if (P::decrement_to_zero(counts[s]) && P::claim(joined, s)) {
-                if (!rank.empty()) rank[s] = level + 1;
-                out.push_back(s);
+            if (P::contains(good, k) || !P::claim(good, k)) continue;
+            for (node_id s : g.owners(c)) {
+                if (!bit_set::contains(in_z, s) || P::contains(joined, s)) continue;
+                if (P::decrement_to_zero(counts[s]) && P::claim(joined, s)) {
+                    if (!rank.empty()) rank[s] = level + 1;
+                    out.push_back(s);
+                }
             }
         }
     });
@@ -321,7 +318,7 @@ bit_set assumption_trap::drop_invalid(const bit_set& open, const bit_set& fresh,
         started_ = true;
         return open;
     }
-    auto put_there_by = [&](node_id s, node_id c) { return trap_.contains(s) && witness[s] == static_cast<Counter>(c); };
+    auto put_there_by = [&](node_id s, node_id c) { return trap_.contains(s) && g_.choices(s)[witness[s]] == c; };
     const std::size_t most = trap_.count() / 2;
     std::atomic<std::size_t> count{0};
     bit_set dropped(g_.num_states());
@@ -332,10 +329,11 @@ bit_set assumption_trap::drop_invalid(const bit_set& open, const bit_set& fresh,
     std::uint64_t visits = 0;
     turned_good.for_each([&](std::size_t k) {
         const node_id c = g_.num_states() + static_cast<node_id>(k);
-        const node_id s = g_.owner(c);
-        if (put_there_by(s, c) && sequential::claim(dropped, s)) scratch.frontier.push_back(s);
-        ++visits;
+        for (node_id s : g_.owners(c))
+            if (put_there_by(s, c) && sequential::claim(dropped, s)) scratch.frontier.push_back(s);
+        visits += g_.owners(c).size();
     });
+    std::sort(scratch.frontier.begin(), scratch.frontier.end());
     stats.edge_visits += visits;
     count = scratch.frontier.size();
     sweep_levels(g_, scratch, stats, [&](auto policy, node_id t, std::uint32_t, std::vector<node_id>& out) {
@@ -345,11 +343,11 @@ bit_set assumption_trap::drop_invalid(const bit_set& open, const bit_set& fresh,
         const std::uint32_t offset = g_.predecessor_offset(t);
         for (std::size_t k = 0; k < choices.size(); ++k) {
             if (assumption_by_target_.contains(offset + k)) continue;  // a reply the witness need not keep in C
-            const node_id s = g_.owner(choices[k]);
-            if (put_there_by(s, choices[k]) && P::claim(dropped, s)) {
-                count.fetch_add(1, std::memory_order_relaxed);
-                out.push_back(s);
-            }
+            for (node_id s : g_.owners(choices[k]))
+                if (put_there_by(s, choices[k]) && P::claim(dropped, s)) {
+                    count.fetch_add(1, std::memory_order_relaxed);
+                    out.push_back(s);
+                }
         }
     });
     if (count.load() > most) {
@@ -369,8 +367,8 @@ void assumption_trap::derive(const bit_set& candidates, const bit_set& good_choi
     // A choice of a candidate without a good reply counts the replies that keep the play in Z
     // without satisfying the assumption and do not enter the trap kept. Every other counter is
     // 0, which the sweep neither decrements nor lets fire: the choice cannot let the environment
-    // win (a good reply, or an owner in the trap or outside `open`), or it has fired already.
-    // One counter per edge is all the sweep reads at random.
+    // win (a good reply, or no state among the candidates that is not seeded already), or it
+    // has fired already. One counter per edge is all the sweep reads at random.
     for_each_in_parallel(candidates, scratch, stats, [&](node_id s, std::vector<node_id>& seeds) {
         // The arrays' addresses in locals: a store through an 8-bit counter may alias anything,
         // so the compiler would load them again after each one (patrol_96 on 1 thread: 103.0 ->
@@ -382,7 +380,9 @@ void assumption_trap::derive(const bit_set& candidates, const bit_set& good_choi
         const std::uint64_t* const in_z = z_.words().data();
         const std::uint64_t* const in_trap = trap_.words().data();
         std::uint64_t visits = 0;
-        for (node_id c : g_.choices(s)) {
+        const auto choices = g_.choices(s);
+        for (std::uint32_t at = 0; at < choices.size(); ++at) {
+            const node_id c = choices[at];
             ++visits;
             if (bit_set::contains(good, c - first_choice)) continue;
             const std::uint32_t begin = row[c], end = row[c + 1];
@@ -390,9 +390,10 @@ void assumption_trap::derive(const bit_set& candidates, const bit_set& good_choi
             std::uint32_t pending = 0;
             for (std::uint32_t e = begin; e < end; ++e)
                 pending += !bit_set::contains(assumed, e) && bit_set::contains(in_z, column[e]) && !bit_set::contains(in_trap, column[e]);
-            counter[c - first_choice] = static_cast<Counter>(pending);
+            // Atomic: the other candidates that have the choice store the same count.
+            std::atomic_ref<Counter>(counter[c - first_choice]).store(static_cast<Counter>(pending), std::memory_order_relaxed);
             if (pending == 0) {
-                witness[s] = static_cast<Counter>(c);
+                witness[s] = static_cast<Counter>(at);
                 if (!level.empty()) level[s] = base;
                 seeds.push_back(s);
                 break;
@@ -415,18 +416,20 @@ void assumption_trap::derive(const bit_set& candidates, const bit_set& good_choi
                 if (bit_set::contains(assumed, offset + k)) continue;
                 Counter& pending = counts[choices[k]];
                 if (P::load(pending) == 0 || !P::decrement_to_zero(pending)) continue;
-                const node_id s = g_.owner(choices[k]);
-                if (!P::claim(trap_, s)) continue;
-                witness[s] = static_cast<Counter>(choices[k]);
-                if (!level.empty()) level[s] = base + round + 1;
-                out.push_back(s);
+                // Of the choice's states, those the round looks at that are not in the trap yet.
+                for (node_id s : g_.owners(choices[k])) {
+                    if (!candidates.contains(s) || !P::claim(trap_, s)) continue;
+                    const auto own = g_.choices(s);
+                    witness[s] = static_cast<Counter>(std::find(own.begin(), own.end(), choices[k]) - own.begin());
+                    if (!level.empty()) level[s] = base + round + 1;
+                    out.push_back(s);
+                }
             }
         });
     next_level_ = base + levels + 1;
-    // The scratch goes back to the pool with every counter 0 (a state's choices are consecutive).
+    // The scratch goes back to the pool with every counter 0.
     for_each_in_parallel(candidates, scratch, stats, [&](node_id s, std::vector<node_id>&) {
-        const auto choices = g_.choices(s);
-        if (!choices.empty()) std::fill_n(counter + (choices.front() - first_choice), choices.size(), Counter{0});
+        for (node_id c : g_.choices(s)) std::atomic_ref<Counter>(counter[c - first_choice]).store(0, std::memory_order_relaxed);
         return std::uint64_t{0};
     });
 }
@@ -440,6 +443,15 @@ std::uint64_t mark_good(const game& g, const bit_set& fresh, bit_set& good_choic
         for (node_id c : preds)
             if (sequential::claim(good_choice, c - first_choice)) turned_good.insert(c - first_choice);
     });
+    return visits;
+}
+
+std::uint64_t mark_goal_choices(const game& g, const bit_set& goal, const bit_set& z, bit_set& good_choice) {
+    std::uint64_t visits = 0;
+    for (node_id c = g.num_states(); c < g.num_nodes(); ++c) {
+        visits += g.replies(c).size();
+        if (meets_goal_in(g, c, goal, z)) good_choice.insert(c - g.num_states());
+    }
     return visits;
 }
 

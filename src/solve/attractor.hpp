@@ -136,9 +136,8 @@ private:
     const bit_set& assumption_by_target_;
     scratch_pool& pool_;
     bit_set trap_;
-    // Per state of trap_: the choice that put it there, as its node id modulo 2^(8 * bytes).
-    // A state's choices are consecutive node ids, fewer than that (counter_bytes), so the low
-    // bits tell them apart.
+    // Per state of trap_: the choice that put it there, as its place among the state's choices
+    // (fewer than 2^(8 * bytes), see counter_bytes).
     narrow_numbers witness_;
     std::uint32_t next_level_ = 0;
     bool started_ = false;
@@ -148,6 +147,10 @@ private:
 /// those that were not good before in `turned_good` too (both numbered from 0). Returns the
 /// edges looked at.
 std::uint64_t mark_good(const game& g, const bit_set& fresh, bit_set& good_choice, bit_set& turned_good);
+
+/// Marks in `good_choice` (numbered from 0) every choice with a reply in `goal` that ends in Z.
+/// Returns the edges looked at.
+std::uint64_t mark_goal_choices(const game& g, const bit_set& goal, const bit_set& z, bit_set& good_choice);
 
 /// Whether choice c has a reply in `goal` (a set of reply edges) that ends in Z.
 inline bool meets_goal_in(const game& g, node_id c, const bit_set& goal, const bit_set& z) {

@@ -124,16 +124,9 @@ private:
         }
         std::fill(out.rank.begin(), out.rank.end(), no_rank);
         const bool record = !out.rank.empty();
-        const node_id first_choice = g_.num_states();
         // Choices with a reply that reaches the goal inside Z or enters Y.
         bit_set good_choice(g_.num_choices());
-        std::uint64_t visits = 0;
-        z.for_each([&](std::size_t s) {
-            for (node_id c : g_.choices(static_cast<node_id>(s))) {
-                visits += g_.replies(c).size();
-                if (detail::meets_goal_in(g_, c, goal, z)) good_choice.insert(c - first_choice);
-            }
-        });
+        std::uint64_t visits = detail::mark_goal_choices(g_, goal, z, good_choice);
         std::vector<detail::assumption_trap> traps;
         traps.reserve(assumptions_.size());
         for (std::size_t a = 0; a < assumptions_.size(); ++a)

@@ -116,10 +116,10 @@ TEST_CASE("small games and one-thread runs do not start TBB", "[cli]") {
     };
     CHECK_FALSE(starts_tbb(specs + "/slugs/ring40.structuredslugs"));  // 3 360 edges
     CHECK_FALSE(starts_tbb("--threads 2 " + lift(8)));
-    CHECK_FALSE(starts_tbb("--threads 1 " + lift(9)));
-    CHECK(starts_tbb("--threads 2 " + lift(9)));
-    // 354 k edges, but nearly all of them copied from a few choices' replies (no work for the
-    // build's pipeline), and 640 states and one goal (nothing for the solve to run in parallel).
+    CHECK_FALSE(starts_tbb("--threads 1 " + lift(10)));
+    CHECK(starts_tbb("--threads 2 " + lift(10)));
+    // 640 states whose moves share a few choice nodes (nearly no work for the build's
+    // pipeline), and one goal (nothing for the solve to run in parallel).
     const std::string few_states =
         write_temp("few_states.structuredslugs",
                    "[INPUT]\nx:0...7\n[OUTPUT]\ny:0...79\n[ENV_TRANS]\nx' != x & x' != y\n[SYS_TRANS]\ny' != x'\n");
@@ -150,8 +150,8 @@ TEST_CASE("check exits 3 with a message, not a crash, when memory runs out", "[c
 #if defined(__SANITIZE_ADDRESS__)
     WARN("skipped: AddressSanitizer needs more address space than the limit this test sets");
 #else
-    // 2^20 states with 2^20 replies each: far beyond a 60 MB address space (ulimit -v).
-    const std::string spec = write_temp("oom.structuredslugs", "[INPUT]\nx:0...1023\ny:0...1023\n");
+    // 2^20 states with 2^20 moves each: far beyond a 60 MB address space (ulimit -v).
+    const std::string spec = write_temp("oom.structuredslugs", "[INPUT]\nx:0...1023\ny:0...1023\n[ENV_TRANS]\nx' != x | y' != y\n");
     auto r = run_process("ulimit -v 60000 && " + gr1x_cli + " check --threads 1 " + spec);
     CHECK(r.exit_code == 3);
     CHECK(r.out.empty());
@@ -302,10 +302,11 @@ TEST_CASE("analyze explains the paper's Example 2 and Listing 2", "[cli][analyze
 }
 
 TEST_CASE("analyze keeps to --max-memory in the games it builds beside the spec's own", "[cli][analyze]") {
-    // The spec's game is 2 edges; the environment's part alone leaves y free, and since the
-    // assumption reads y that game has 1 024 states of 1 024 replies each (about 30 MiB).
+    // The spec's game is small; the environment's part alone leaves y free, and since the
+    // environment copies y into x that game has 2^18 states, and a choice of 512 replies per
+    // value of y (about 20 MiB).
     const std::string spec = write_temp("free_output.structuredslugs",
-                                        "[INPUT]\na\n[OUTPUT]\ny:0...1023\n[ENV_TRANS]\na' -> y < 5\n"
+                                        "[INPUT]\nx:0...511\n[OUTPUT]\ny:0...511\n[ENV_TRANS]\nx' = y & x' != x\n"
                                         "[SYS_INIT]\ny = 0\n[SYS_TRANS]\ny' = 0\n");
     CHECK(run_process(gr1x_cli + " check --max-memory 8 " + spec).exit_code == 10);
     const auto limited = run_process(gr1x_cli + " analyze --max-memory 8 " + spec);

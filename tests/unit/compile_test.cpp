@@ -30,6 +30,7 @@ compile_options every_variable() {
 // The same game node for node: states and their values, choices, replies and goal edges.
 void require_same_game(const game& a, const game& b) {
     REQUIRE(a.num_states() == b.num_states());
+    REQUIRE(a.num_choices() == b.num_choices());
     REQUIRE(a.num_replies() == b.num_replies());
     for (node_id n = 0; n < a.num_nodes(); ++n) {
         const bool same = a.is_choice(n) ? std::ranges::equal(a.replies(n), b.replies(n)) : std::ranges::equal(a.choices(n), b.choices(n));
@@ -46,15 +47,20 @@ void require_same_game(const game& a, const game& b) {
 TEST_CASE("an unconstrained game has every valuation, move and reply", "[compile]") {
     const game g = compile_text("[INPUT]\na\n[OUTPUT]\nb\n", input_format::structuredslugs, every_variable());
     CHECK(g.num_states() == 4);
-    CHECK(g.num_choices() == 8);
-    CHECK(g.num_replies() == 16);
-    CHECK(g.num_edges() == 24);
+    // Every state has both moves, and a move has the same replies from every state: the states
+    // share its choice node.
+    CHECK(g.num_choices() == 2);
+    CHECK(g.num_choice_edges() == 8);
+    CHECK(g.num_replies() == 4);
+    CHECK(g.num_edges() == 12);
     // ae groups: one per initial input, each with both outputs.
     REQUIRE(g.initial().groups() == 2);
     CHECK(g.initial().group(0).size() == 2);
     CHECK(g.initial().states.size() == 4);
-    for (node_id s = 0; s < g.num_states(); ++s)
-        for (node_id c : g.choices(s)) CHECK(g.owner(c) == s);
+    for (node_id s = 0; s < g.num_states(); ++s) {
+        CHECK(g.choices(s).size() == 2);
+        for (node_id c : g.choices(s)) CHECK(std::ranges::count(g.owners(c), s) == 1);
+    }
 }
 
 TEST_CASE("only states reachable from the initial states are built", "[compile]") {
@@ -135,8 +141,9 @@ a' -> FALSE
 }
 
 TEST_CASE("a state that SYS_TRANS rules out keeps its moves, each without a reply", "[compile]") {
-    // `!b` reads the current state only: from b = 1 the system has no reply to any move, while
-    // the moves from b = 0 keep their replies and step goal.
+    // `!b` reads the current state only: from b = 1 the system has no reply to any move (both
+    // moves are then the one choice node without replies), while the moves from b = 0 keep
+    // their replies and step goal.
     const game g = compile_text(R"([INPUT]
 a
 [OUTPUT]
@@ -149,7 +156,7 @@ a' & b'
                                 input_format::structuredslugs, every_variable());
     REQUIRE(g.num_states() == 4);
     for (node_id s = 0; s < g.num_states(); ++s) {
-        REQUIRE(g.choices(s).size() == 2);
+        REQUIRE(g.choices(s).size() == (g.value(s, 1) == 1 ? 1U : 2U));
         for (node_id c : g.choices(s)) {
             const auto targets = g.replies(c);
             CHECK(targets.size() == (g.value(s, 1) == 1 ? 0U : 2U));
@@ -183,7 +190,8 @@ a' <-> b
                 const node_id t = targets[k];
                 const bool a = g.value(s, 0) == 1, b = g.value(s, 1) == 1;
                 const bool a_next = g.value(t, 0) == 1, b_next = g.value(t, 1) == 1;
-                CHECK(g.goals(player::env)[0].contains(e) == a);
+                // A goal on the current state is read on the next (GF a = GF a').
+                CHECK(g.goals(player::env)[0].contains(e) == a_next);
                 CHECK(g.goals(player::env)[1].contains(e) == b_next);
                 CHECK(g.goals(player::env)[2].contains(e) == (a && b_next));
                 CHECK(g.goals(player::env)[3].contains(e));
@@ -245,7 +253,8 @@ TEST_CASE("the game does not depend on the number of threads", "[compile]") {
 
 TEST_CASE("choices that copy an earlier choice's replies make the same game", "[compile]") {
     // Every move x' gets the replies y' != x', with their step goals: the same for the same x'
-    // (and x, which a goal reads) from every state, so most choices copy an earlier one's.
+    // (and x, which a goal reads) from every state, so most choices copy an earlier one's, and
+    // the states share their choice nodes whether the replies were copied or enumerated.
     const spec s = gr1x::test::parse_ok(R"([INPUT]
 x:0...7
 [OUTPUT]
@@ -264,7 +273,10 @@ y' = x' + 1
     enumerated.threads = 1;
     enumerated.reuse_replies = false;
     const game a = compile(s, enumerated);
-    REQUIRE(a.num_replies() == (64 * 7 + 64 * 8) * 15);  // states with y < 8 have 7 moves
+    REQUIRE(a.num_choice_edges() == 64 * 7 + 64 * 8);  // states with y < 8 have 7 moves
+    // A choice per x', and for x' != 0 one more from x = 7, where the assumption holds anyway.
+    REQUIRE(a.num_choices() == 8 + 7);
+    REQUIRE(a.num_replies() == (8 + 7) * 15);
     for (unsigned threads : {1U, 0U}) {
         compile_options copied;
         copied.threads = threads;

@@ -81,32 +81,18 @@ void note_reads(const expr_store& exprs, expr_id id, std::vector<bool>& current,
     if (e.op != expr_op::negation) note_reads(exprs, e.rhs, current, next);
 }
 
-// The liveness lines the compiler moves to the next state: those that read only current values,
-// among them one that no transition and no liveness line over a whole step reads. GF p and
-// GF p' hold on the same infinite plays, so their bit on a step is their value at its target.
-// Per player: whether each goal moves.
+// The liveness lines the compiler moves to the next state: those that read only current values.
+// GF p and GF p' hold on the same infinite plays, so their bit on a step is their value at its
+// target. Per player: whether each goal moves.
 std::array<std::vector<bool>, 2> moved_goals(const spec& sp) {
     const std::size_t n = sp.variables.size();
-    std::vector<bool> read(n, false), ignored(n, false);
-    for (section sec : {section::env_trans, section::sys_trans})
-        for (const conjunct& c : sp[sec]) note_reads(sp.exprs, c.formula, read, ignored);
     const section liveness[2] = {section::env_liveness, section::sys_liveness};
-    std::array<std::vector<std::pair<std::vector<bool>, std::vector<bool>>>, 2> reads;
+    std::array<std::vector<bool>, 2> moved;
     for (int p = 0; p < 2; ++p)
         for (const conjunct& c : sp[liveness[p]]) {
             std::vector<bool> current(n, false), next(n, false);
             note_reads(sp.exprs, c.formula, current, next);
-            const bool step = std::count(current.begin(), current.end(), true) && std::count(next.begin(), next.end(), true);
-            if (step)
-                for (std::size_t v = 0; v < n; ++v) read[v] = read[v] || current[v];
-            reads[p].emplace_back(std::move(current), std::move(next));
-        }
-    std::array<std::vector<bool>, 2> moved;
-    for (int p = 0; p < 2; ++p)
-        for (const auto& [current, next] : reads[p]) {
-            bool unread = false;
-            for (std::size_t v = 0; v < n; ++v) unread = unread || (current[v] && !read[v]);
-            moved[p].push_back(std::count(next.begin(), next.end(), true) == 0 && unread);
+            moved[p].push_back(std::count(next.begin(), next.end(), true) == 0);
         }
     return moved;
 }
@@ -217,15 +203,16 @@ private:
             return false;
         }
         using reply_key = std::vector<std::tuple<std::size_t, std::uint64_t, std::uint64_t>>;
-        // Without left-out variables the moves must match one for one; with them, moves and
-        // replies that became equal may be merged.
+        // Moves with the same replies are one choice node. Without left-out variables the
+        // replies of a move must match one for one; with them, replies that became equal may be
+        // merged.
         auto normalize = [&](std::vector<reply_key>& moves) {
             for (reply_key& k : moves) {
                 std::sort(k.begin(), k.end());
                 if (!all_stored) k.erase(std::unique(k.begin(), k.end()), k.end());
             }
             std::sort(moves.begin(), moves.end());
-            if (!all_stored) moves.erase(std::unique(moves.begin(), moves.end()), moves.end());
+            moves.erase(std::unique(moves.begin(), moves.end()), moves.end());
         };
         for (node_id s = 0; s < g.num_states(); ++s) {
             std::vector<reply_key> got, wanted;
