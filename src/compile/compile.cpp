@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <chrono>
 #include <memory>
 #include <numeric>
@@ -96,6 +97,7 @@ public:
         if (residuals_.size() < max_residuals) return;
         ++resets_;
         residuals_.clear();
+        ids_by_code_.clear();
         for (detail::residual_cache& cache : by_state_) cache.clear();
         by_move_.clear();
     }
@@ -125,9 +127,12 @@ public:
 private:
     static constexpr std::size_t max_residuals = std::size_t{1} << 14;
 
+    // Equal residuals get one id: the reply templates are keyed by the ids (fastslow_ICRA: the
+    // states of one room and different stop signs often leave the same residual).
     std::uint32_t add(program&& p) {
-        residuals_.push_back(std::move(p));
-        return static_cast<std::uint32_t>(residuals_.size() - 1);
+        auto [it, fresh] = ids_by_code_.try_emplace(p.code, static_cast<std::uint32_t>(residuals_.size()));
+        if (fresh) residuals_.push_back(std::move(p));
+        return it->second;
     }
 
     const compiled_spec& c_;
@@ -135,6 +140,7 @@ private:
     std::vector<detail::residual_cache> by_state_;    // per step goal
     std::unordered_map<std::uint64_t, std::uint32_t> by_move_;  // (residual, next inputs) -> residual
     std::vector<program> residuals_;
+    std::unordered_map<std::vector<detail::instruction>, std::uint32_t, detail::section_solver::workspace::code_hash> ids_by_code_;
     std::uint64_t resets_ = 0;
 };
 
@@ -148,6 +154,7 @@ public:
           env_ws_(c.env_trans->make_workspace()),
           sys_ws_(c.sys_trans->make_workspace()),
           goals_(c),
+          reuse_replies_(reuse_replies),
           templates_on_(reuse_replies) {}
 
     void expand(expansion& e) {
@@ -162,6 +169,7 @@ public:
             c_.env_trans->prepare(*env_ws_, slots_);
             c_.env_trans->solve(*env_ws_, slots_, moves_);
             c_.sys_trans->prepare(*sys_ws_, slots_);
+            if (!templates_on_) retry_templates();
             if (templates_on_) restart_stale_templates();
             const std::uint32_t choices = static_cast<std::uint32_t>(moves_.size() / w);
             if (c_.sys_trans->unsolvable(*sys_ws_)) {
@@ -227,8 +235,10 @@ private:
     // template: the first of them, whose choice node the merge gives the others, without
     // enumerating their replies (example_outermost_fixed_point_unrealizability: 18 872
     // choices, 122 templates). A lookup costs about what enumerating a few replies does, so
-    // templates stay on only where at least one lookup in min_hit_share of a trial hits
-    // (arbiter_7 has no hits).
+    // templates stay on only while at least one lookup in min_hit_share has hit, counted every
+    // template_trial lookups (arbiter_7 has no hits), and are tried again after twice as many
+    // choices as the last time: in lift_10 no two of the first 32 768 moves have the same
+    // replies, and then nearly all do.
     std::uint32_t reply_template(std::span<const std::uint64_t> x) {
         key_.assign(choice_goals_.begin(), choice_goals_.end());
         for (std::uint32_t i = 0; i < x.size(); ++i) {
@@ -238,14 +248,22 @@ private:
         }
         key_.insert(key_.end(), sys_ws_->active.begin(), sys_ws_->active.end());
         const auto* known = templates_.find(key_);
-        if (++template_lookups_ == template_trial) templates_on_ = template_hits_ * min_hit_share >= template_trial;
+        template_hits_ += known != nullptr;
+        if (++template_lookups_ % template_trial == 0) templates_on_ = template_hits_ * min_hit_share >= template_lookups_;
         if (known) {
-            ++template_hits_;
             return 2 * static_cast<std::uint32_t>((*known)[0]) + 1;
         }
         const std::uint64_t id = next_template_++;
         templates_.insert(key_, std::span(&id, 1));
         return 2 * static_cast<std::uint32_t>(id);
+    }
+
+    // Called at the start of a state while templates are off.
+    void retry_templates() {
+        if (!reuse_replies_ || (skipped_choices_ += moves_.size() / c_.layout.words) < retry_after_) return;
+        templates_on_ = true;
+        skipped_choices_ = 0;
+        retry_after_ *= 2;
     }
 
     // Templates are keyed by residual ids, which lapse when a cache is trimmed: they start anew
@@ -283,7 +301,7 @@ private:
     }
 
     static constexpr std::uint64_t max_templates = std::uint64_t{1} << 16;
-    static constexpr std::uint64_t template_trial = 4096;
+    static constexpr std::uint64_t template_trial = 512;
     static constexpr std::uint64_t min_hit_share = 16;
 
     std::uint32_t index_;
@@ -297,10 +315,68 @@ private:
     std::vector<std::uint32_t> goal_outputs_;    // the outputs whose next values those goals read
     std::vector<std::uint64_t> moves_, replies_;
     bool solvable_ = false, replies_known_ = false;  // of the current move's SYS_TRANS residuals
-    bool templates_on_;
+    bool reuse_replies_, templates_on_;
+    std::uint64_t skipped_choices_ = 0, retry_after_ = 4096;  // while templates are off
     detail::words_by_ids templates_;  // the template id by key_
     std::vector<std::uint32_t> key_;
     std::uint64_t next_template_ = 0, seen_trims_ = 0, seen_resets_ = 0, template_lookups_ = 0, template_hits_ = 0;
+};
+
+// Choice ids by a hash of their replies: open addressing over the hashes, which several
+// choices may share; find() asks `same` about each candidate. (std::unordered_multimap, with
+// 48 bytes and a malloc per choice: lift_12 took 14 % longer.)
+class choice_index {
+public:
+    static constexpr std::uint32_t absent = ~std::uint32_t{0};
+
+    template <class Same>
+    std::uint32_t find(std::uint64_t hash, Same&& same) const {
+        if (ids_.empty()) return absent;
+        for (std::size_t i = slot_of(hash); ids_[i] != absent; i = (i + 1) & (ids_.size() - 1))
+            if (hashes_[i] == hash && same(ids_[i])) return ids_[i];
+        return absent;
+    }
+
+    void insert(std::uint64_t hash, std::uint32_t id) {
+        if (2 * (count_ + 1) > ids_.size()) grow();
+        place(hash, id);
+        ++count_;
+    }
+
+    std::uint64_t memory_bytes() const { return 12 * ids_.capacity(); }
+
+    void release() {
+        detail::release(ids_);
+        detail::release(hashes_);
+        count_ = 0;
+    }
+
+private:
+    // The hash's high bits, spread (Fibonacci hashing): the low bits of detail::mix's products
+    // depend on the low bits of the targets alone.
+    std::size_t slot_of(std::uint64_t hash) const { return static_cast<std::size_t>((hash * 0x9e3779b97f4a7c15ULL) >> shift_); }
+
+    void place(std::uint64_t hash, std::uint32_t id) {
+        std::size_t i = slot_of(hash);
+        while (ids_[i] != absent) i = (i + 1) & (ids_.size() - 1);
+        ids_[i] = id;
+        hashes_[i] = hash;
+    }
+
+    void grow() {
+        std::vector<std::uint32_t> ids(std::max<std::size_t>(1024, 2 * ids_.size()), absent);
+        std::vector<std::uint64_t> hashes(ids.size());
+        ids.swap(ids_);
+        hashes.swap(hashes_);
+        shift_ = 64 - static_cast<std::uint32_t>(std::countr_zero(ids_.size()));
+        for (std::size_t i = 0; i < ids.size(); ++i)
+            if (ids[i] != absent) place(hashes[i], ids[i]);
+    }
+
+    std::vector<std::uint32_t> ids_;
+    std::vector<std::uint64_t> hashes_;  // parallel to ids_
+    std::size_t count_ = 0;
+    std::uint32_t shift_ = 64;
 };
 
 // glibc keeps freed blocks of the heap mapped (the 4 MiB chunks of the reply array among them,
@@ -475,6 +551,7 @@ private:
                 enumerated_ += replies + 1;
                 ++serial_;
                 const std::size_t begin = reply_targets_.size();
+                std::uint64_t hash = 0;  // of the replies kept, for shared_choice
                 for (std::uint32_t r = 0; r < replies; ++r, ++reply, bit += nbits) {
                     // Hide the table's cache misses: start loading a few replies ahead.
                     if (reply + prefetch_distance < e.target_hashes.size()) table_.prefetch(e.target_hashes[reply + prefetch_distance]);
@@ -490,9 +567,14 @@ private:
                         last_reply_[t] = static_cast<std::uint32_t>(reply_targets_.size());
                     }
                     reply_targets_.push_back(t);
-                    for (std::size_t g = 0; g < nbits; ++g) step_bits_[g].push_back(e.step_goal_bits[bit + g]);
+                    std::uint64_t goals = 0;  // the step goals met, folded into 64 bits
+                    for (std::size_t g = 0; g < nbits; ++g) {
+                        step_bits_[g].push_back(e.step_goal_bits[bit + g]);
+                        goals ^= std::uint64_t{e.step_goal_bits[bit + g]} << (g % 64);
+                    }
+                    hash = detail::mix(detail::mix(hash, t), goals);
                 }
-                const std::uint32_t id = share_ ? shared_choice(begin) : new_choice();
+                const std::uint32_t id = share_ ? shared_choice(begin, hash) : new_choice();
                 if (tmpl != no_template) {
                     if (templates.size() <= tmpl / 2) templates.resize(tmpl / 2 + 1);
                     templates[tmpl / 2] = id;
@@ -543,21 +625,15 @@ private:
     // one with the same, whose replies are then taken back, or a new one. Choices are found by a
     // hash of their replies and compared exactly, in the order of the merge, so the game does not
     // depend on the threads, nor on which choices the expanders' templates caught.
-    std::uint32_t shared_choice(std::size_t begin) {
-        std::uint64_t h = reply_targets_.size() - begin;
-        for (std::size_t r = begin; r < reply_targets_.size(); ++r) {
-            h = detail::mix(h, reply_targets_[r]);
-            for (const std::vector<bool>& bits : step_bits_) h = detail::mix(h, bits[r]);
+    std::uint32_t shared_choice(std::size_t begin, std::uint64_t hash) {
+        const std::uint32_t known = choice_by_replies_.find(hash, [&](std::uint32_t c) { return same_replies(c, begin); });
+        if (known != choice_index::absent) {
+            reply_targets_.truncate(begin);
+            for (std::vector<bool>& bits : step_bits_) bits.resize(begin);
+            return note_shared(known);
         }
-        const auto [first, last] = choice_by_replies_.equal_range(h);
-        for (auto it = first; it != last; ++it)
-            if (same_replies(it->second, begin)) {
-                reply_targets_.truncate(begin);
-                for (std::vector<bool>& bits : step_bits_) bits.resize(begin);
-                return note_shared(it->second);
-            }
         const std::uint32_t id = new_choice();
-        choice_by_replies_.emplace(h, id);
+        choice_by_replies_.insert(hash, id);
         note_lookup(false);
         return id;
     }
@@ -584,7 +660,7 @@ private:
         shared_ += shared;
         if (++lookups_ != share_trial || shared_ * min_shared_part >= share_trial) return;
         share_ = false;
-        detail::release(choice_by_replies_);
+        choice_by_replies_.release();
     }
 
     // Lists choice c among the choices of the state being merged, once.
@@ -618,7 +694,7 @@ private:
         const std::uint64_t batches = std::accumulate(ring_bytes_.begin(), ring_bytes_.end(), std::uint64_t{0});
         std::uint64_t templates = 0;
         for (const auto& t : templates_) templates += sizeof(std::uint32_t) * t.capacity();
-        const std::uint64_t sharing = shared_choice_entry_bytes * choice_by_replies_.size() + sizeof(std::uint32_t) * listed_by_.capacity();
+        const std::uint64_t sharing = choice_by_replies_.memory_bytes() + sizeof(std::uint32_t) * listed_by_.capacity();
         return table_.memory_bytes() + 4 * (states + choices) + replies * step_bits_.size() / 8 + 12 * replies +
                8 * choice_edges + 8 * (states + choices) + 4 * choices + batches + templates + sharing + 8 * frontier_.capacity();
     }
@@ -682,7 +758,7 @@ private:
         detail::release(last_serial_);
         detail::release(last_reply_);
         detail::release(templates_);
-        detail::release(choice_by_replies_);
+        choice_by_replies_.release();
         detail::release(listed_by_);
     }
 
@@ -740,14 +816,12 @@ private:
     std::vector<std::vector<std::uint32_t>> templates_;  // per expander: the choice of each template
     std::vector<std::uint32_t> state_choices_;           // per state -> choice edge: the choice
     std::vector<std::uint32_t> listed_by_;               // per choice: 1 + the last state that lists it
-    std::unordered_multimap<std::uint64_t, std::uint32_t> choice_by_replies_;  // hash of its replies -> choice
+    choice_index choice_by_replies_;
     bool share_ = true;              // whether choices with the same replies are shared
     std::uint64_t lookups_ = 0, shared_ = 0;  // of choices, in the sharing trial
     std::uint64_t enumerated_ = 0;  // replies and choices enumerated (not copied from templates)
     static constexpr std::uint64_t share_trial = std::uint64_t{1} << 16;
     static constexpr std::uint64_t min_shared_part = 8;
-    // A node of choice_by_replies_ (hash, choice and link, rounded up by malloc) and its bucket.
-    static constexpr std::uint64_t shared_choice_entry_bytes = 48;
     std::uint64_t expanded_ = 0;
     std::uint64_t memory_limit_ = 0;
     std::chrono::steady_clock::time_point last_progress_ = std::chrono::steady_clock::now();

@@ -379,6 +379,7 @@ void assumption_trap::derive(const bit_set& candidates, const bit_set& good_choi
         const std::uint64_t* const assumed = assumption_.words().data();
         const std::uint64_t* const in_z = z_.words().data();
         const std::uint64_t* const in_trap = trap_.words().data();
+        Counter* const counts = counter - first_choice;
         std::uint64_t visits = 0;
         const auto choices = g_.choices(s);
         for (std::uint32_t at = 0; at < choices.size(); ++at) {
@@ -391,7 +392,7 @@ void assumption_trap::derive(const bit_set& candidates, const bit_set& good_choi
             for (std::uint32_t e = begin; e < end; ++e)
                 pending += !bit_set::contains(assumed, e) && bit_set::contains(in_z, column[e]) && !bit_set::contains(in_trap, column[e]);
             // Atomic: the other candidates that have the choice store the same count.
-            std::atomic_ref<Counter>(counter[c - first_choice]).store(static_cast<Counter>(pending), std::memory_order_relaxed);
+            std::atomic_ref<Counter>(counts[c]).store(static_cast<Counter>(pending), std::memory_order_relaxed);
             if (pending == 0) {
                 witness[s] = static_cast<Counter>(at);
                 if (!level.empty()) level[s] = base;
@@ -427,9 +428,16 @@ void assumption_trap::derive(const bit_set& candidates, const bit_set& good_choi
             }
         });
     next_level_ = base + levels + 1;
-    // The scratch goes back to the pool with every counter 0.
+    // The scratch goes back to the pool with every counter 0: the candidates' choices, or all
+    // of them at once where the candidates have many (arbiter_7: most choices, at random).
+    const std::uint64_t candidate_choices = candidates.count() * std::uint64_t{g_.num_choice_edges()} / std::max(1U, g_.num_states());
+    if (4 * candidate_choices >= g_.num_choices()) {
+        std::fill(counter, counter + g_.num_choices(), Counter{0});
+        return;
+    }
     for_each_in_parallel(candidates, scratch, stats, [&](node_id s, std::vector<node_id>&) {
-        for (node_id c : g_.choices(s)) std::atomic_ref<Counter>(counter[c - first_choice]).store(0, std::memory_order_relaxed);
+        Counter* const counts = counter - first_choice;  // in a local, as above
+        for (node_id c : g_.choices(s)) std::atomic_ref<Counter>(counts[c]).store(0, std::memory_order_relaxed);
         return std::uint64_t{0};
     });
 }
