@@ -601,13 +601,11 @@ private:
         return true;
     }
 
-    std::uint32_t choices_made() const { return static_cast<std::uint32_t>(parts_.reply_begin.size() - 1); }
-
     // A choice of the replies added since the last one was made.
     std::uint32_t new_choice() {
         parts_.reply_begin.push_back(static_cast<std::uint32_t>(reply_targets_.size()));
         listed_by_.push_back(0);
-        return choices_made() - 1;
+        return static_cast<std::uint32_t>(parts_.reply_begin.size() - 2);
     }
 
     // A new choice with the replies of choice `from`.

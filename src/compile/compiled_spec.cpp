@@ -77,17 +77,17 @@ compiled_spec::compiled_spec(const spec& s, bool drop_unread) : layout(s.variabl
                 for (slot_id slot : g.code.support)
                     if (slot < n) read[slot] = true;
     }
-    // Whether every variable of these slots (at `offset`: 0 current, n next) has its current value read.
-    auto reads_kept = [&](std::span<const slot_id> slots, std::uint32_t offset) {
-        return std::all_of(slots.begin(), slots.end(), [&](slot_id slot) { return read[slot - offset]; });
+    // Whether every variable of these next slots has its current value read.
+    auto reads_kept = [&](std::span<const slot_id> next_slots) {
+        return std::all_of(next_slots.begin(), next_slots.end(), [&](slot_id slot) { return read[slot - n]; });
     };
     for (auto& player_goals : goals)
         for (goal_program& g : player_goals) {
-            if (g.kind == goal_program::reads::target && drop_unread && !reads_kept(g.code.support, n)) g.kind = goal_program::reads::step;
+            if (g.kind == goal_program::reads::target && drop_unread && !reads_kept(g.code.support)) g.kind = goal_program::reads::step;
             if (g.kind != goal_program::reads::step) continue;
             step_goal_programs.push_back(g.code);
             const auto next_begin = std::lower_bound(g.code.support.begin(), g.code.support.end(), n);
-            replies_differ_in_goals |= drop_unread && !reads_kept({next_begin, g.code.support.end()}, n);
+            replies_differ_in_goals |= drop_unread && !reads_kept({next_begin, g.code.support.end()});
         }
     stored_mask.assign(layout.words, 0);
     for (std::uint32_t v = 0; v < n; ++v) {

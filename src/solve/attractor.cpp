@@ -457,8 +457,13 @@ std::uint64_t mark_good(const game& g, const bit_set& fresh, bit_set& good_choic
 std::uint64_t mark_goal_choices(const game& g, const bit_set& goal, const bit_set& z, bit_set& good_choice) {
     std::uint64_t visits = 0;
     for (node_id c = g.num_states(); c < g.num_nodes(); ++c) {
-        visits += g.replies(c).size();
-        if (meets_goal_in(g, c, goal, z)) good_choice.insert(c - g.num_states());
+        const auto targets = g.replies(c);
+        visits += targets.size();
+        for (std::uint32_t k = 0; k < targets.size(); ++k)
+            if (goal.contains(g.reply_edge(c, k)) && z.contains(targets[k])) {
+                good_choice.insert(c - g.num_states());
+                break;
+            }
     }
     return visits;
 }

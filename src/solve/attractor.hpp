@@ -152,14 +152,6 @@ std::uint64_t mark_good(const game& g, const bit_set& fresh, bit_set& good_choic
 /// Returns the edges looked at.
 std::uint64_t mark_goal_choices(const game& g, const bit_set& goal, const bit_set& z, bit_set& good_choice);
 
-/// Whether choice c has a reply in `goal` (a set of reply edges) that ends in Z.
-inline bool meets_goal_in(const game& g, node_id c, const bit_set& goal, const bit_set& z) {
-    const auto targets = g.replies(c);
-    for (std::uint32_t k = 0; k < targets.size(); ++k)
-        if (goal.contains(g.reply_edge(c, k)) && z.contains(targets[k])) return true;
-    return false;
-}
-
 /// A set of reply edges renumbered in the order of game::replies_by_target.
 bit_set by_target(const game& g, const bit_set& replies);
 
