@@ -30,8 +30,8 @@ struct compile_options {
     /// for every number of threads.
     unsigned threads = 0;
     /// While the game has fewer edges than this (not counting the replies copied from an earlier
-    /// choice, see reuse_replies), its states are expanded on the calling thread alone, without
-    /// TBB (one thread does that for every game); 0 = use TBB from the start.
+    /// choice, see reuse_replies, but counting the choice), its states are expanded on the calling
+    /// thread alone, without TBB (one thread does that for every game); 0 = use TBB from the start.
     std::uint64_t serial_below_edges = small_game_edges;
     /// Leave out of the states the variables whose current value no transition formula reads
     /// (see state_layout::stored), and merge the replies and moves that become equal. The verdict

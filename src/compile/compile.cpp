@@ -487,10 +487,9 @@ private:
     // Whether to hand the rest of a level, `left` states, to the pipeline (a level can switch
     // halfway: the game is the same either way). Not while the game is small (small_game_edges),
     // nor for what fits in one batch: there a pipeline costs more than it saves. What counts is
-    // the replies and choices enumerated: a template's copies cost next to nothing, and the
-    // pipeline's expanders would start without the templates
-    // (example_outermost_fixed_point_unrealizability, 0.8 M edges of which 4 % enumerated: 30.3
-    // ms on 2 threads against 27.9 on one).
+    // the replies enumerated and the choices: a template's copy saves the replies but not the
+    // move (its enumeration, the template's lookup and its state -> choice edge; lift_11, 1.9 M
+    // choices of which 97 % copies, stayed on one thread: 146 ms, 119 ms with the pipeline).
     bool pipeline_pays(std::uint32_t left) const {
         return options_.threads != 1 && left > batch_states && enumerated_ >= options_.serial_below_edges;
     }
@@ -543,6 +542,7 @@ private:
                     // The same replies as the template's choice: where choices are shared that
                     // one, as a lookup of its replies would find.
                     const std::uint32_t made = templates[tmpl / 2];
+                    ++enumerated_;
                     add_to_state(share_ ? note_shared(made) : copy_choice(made));
                     continue;
                 }
@@ -817,7 +817,7 @@ private:
     choice_index choice_by_replies_;
     bool share_ = true;              // whether choices with the same replies are shared
     std::uint64_t lookups_ = 0, shared_ = 0;  // of choices, in the sharing trial
-    std::uint64_t enumerated_ = 0;  // replies and choices enumerated (not copied from templates)
+    std::uint64_t enumerated_ = 0;  // replies enumerated (not copied from templates), and choices
     static constexpr std::uint64_t share_trial = std::uint64_t{1} << 16;
     static constexpr std::uint64_t min_shared_part = 8;
     std::uint64_t expanded_ = 0;

@@ -23,8 +23,7 @@ public:
         for (std::size_t i = h & mask;; i = (i + 1) & mask) {
             if (slots_[i] == empty) return nullptr;
             const entry& e = entries_[slots_[i]];
-            if (e.hash == h && std::equal(key.begin(), key.end(), keys_.begin() + e.key_at, keys_.begin() + e.key_at + e.key_length))
-                return &e.value;
+            if (e.hash == h && e.key_length == key.size() && same_ids(key, keys_.data() + e.key_at)) return &e.value;
         }
     }
 
@@ -62,6 +61,14 @@ private:
         std::uint32_t key_length;
         std::span<const std::uint64_t> value;
     };
+
+    // A plain loop: keys are a few ids long, where std::equal's call of memcmp cost more than
+    // the comparison (lift_12's reply templates: 9 % of the time in memcmp).
+    static bool same_ids(std::span<const std::uint32_t> key, const std::uint32_t* stored) {
+        for (std::size_t i = 0; i < key.size(); ++i)
+            if (key[i] != stored[i]) return false;
+        return true;
+    }
 
     static std::uint64_t hash(std::span<const std::uint32_t> key) {
         std::uint64_t h = key.size() * 0x9e3779b97f4a7c15ULL;
