@@ -192,19 +192,31 @@ public:
             // and without step goals nothing reads a move's values.
             const bool replies_per_move = c_.sys_trans->reads_late_slots(*sys_ws_);
             const bool load_moves = replies_per_move || !goals_per_move_.empty();
+            const bool by_move = templates_on_ && load_moves;  // see note_state_class
+            if (by_move) note_state_class();
+            bool specialized = false;  // SYS_TRANS to this state's moves
             e.choice_counts.push_back(choices);
             for (std::size_t m = 0; m < moves_.size(); m += w) {
                 const std::span<const std::uint64_t> x(moves_.data() + m, w);
+                if (by_move && templates_on_) {
+                    if (const std::uint32_t known = template_of_move(x); known != no_template) {
+                        e.choice_templates.push_back(known);
+                        e.reply_counts.push_back(0);
+                        continue;
+                    }
+                }
                 if (load_moves) c_.load(slots_, x, c_.n, c_.inputs);
                 if (!goals_per_move_.empty()) {
                     for (std::uint32_t g : goals_per_move_) choice_goals_[g] = goals_.for_move(state_goals_[g], slots_);
                     note_goal_outputs();
                 }
-                if (replies_per_move || m == 0) {
+                if (replies_per_move || !specialized) {
                     solvable_ = c_.sys_trans->specialize_late(*sys_ws_, slots_);
                     replies_known_ = false;
+                    specialized = true;
                 }
                 const std::uint32_t t = solvable_ && templates_on_ ? reply_template(x) : no_template;
+                if (by_move && t != no_template) remember_move(x, t);
                 e.choice_templates.push_back(t);
                 if (copies_template(t)) {
                     e.reply_counts.push_back(0);
@@ -248,14 +260,66 @@ private:
         }
         key_.insert(key_.end(), sys_ws_->active.begin(), sys_ws_->active.end());
         const auto* known = templates_.find(key_);
-        template_hits_ += known != nullptr;
-        if (++template_lookups_ % template_trial == 0) templates_on_ = template_hits_ * min_hit_share >= template_lookups_;
+        note_template_lookup(known != nullptr);
         if (known) {
             return 2 * static_cast<std::uint32_t>((*known)[0]) + 1;
         }
         const std::uint64_t id = next_template_++;
         templates_.insert(key_, std::span(&id, 1));
         return 2 * static_cast<std::uint32_t>(id);
+    }
+
+    // A move's replies are as well determined before SYS_TRANS and the step goals are
+    // specialized to it: by the residuals the state left (its class) and the move's values.
+    // Moves of one class and the same values are looked up by those first, sparing the
+    // specializations, which cost more than the lookup (fastslow_ICRA: 17 residuals a move,
+    // and 47 % of its moves meet an earlier one so). Only where a move's values are read at all:
+    // otherwise the templates' own lookup costs the same.
+    void note_state_class() {
+        key_.assign(sys_ws_->early_active.begin(), sys_ws_->early_active.end());
+        key_.push_back(no_template);  // a separator no residual id equals
+        key_.insert(key_.end(), sys_ws_->late_partial.begin(), sys_ws_->late_partial.end());
+        key_.push_back(no_template);
+        key_.insert(key_.end(), state_goals_.begin(), state_goals_.end());
+        if (const auto* known = classes_.find(key_)) {
+            state_class_ = static_cast<std::uint32_t>((*known)[0]);
+            return;
+        }
+        const std::uint64_t id = next_class_++;
+        classes_.insert(key_, std::span(&id, 1));
+        state_class_ = static_cast<std::uint32_t>(id);
+    }
+
+    // The move's key: its class and all its values (those the states leave out included, which
+    // SYS_TRANS and the step goals may read).
+    void make_move_key(std::span<const std::uint64_t> x) {
+        key_.assign(1, state_class_);
+        for (std::uint64_t word : x) {
+            key_.push_back(static_cast<std::uint32_t>(word));
+            key_.push_back(static_cast<std::uint32_t>(word >> 32));
+        }
+    }
+
+    // The copy of the template an earlier move of the same class and values had, or no_template
+    // (then reply_template looks the move up).
+    std::uint32_t template_of_move(std::span<const std::uint64_t> x) {
+        make_move_key(x);
+        const auto* known = templates_by_move_.find(key_);
+        if (!known) return no_template;
+        note_template_lookup(true);
+        return 2 * static_cast<std::uint32_t>((*known)[0]) + 1;
+    }
+
+    // Counts one move's lookup, by either key.
+    void note_template_lookup(bool hit) {
+        template_hits_ += hit;
+        if (++template_lookups_ % template_trial == 0) templates_on_ = template_hits_ * min_hit_share >= template_lookups_;
+    }
+
+    void remember_move(std::span<const std::uint64_t> x, std::uint32_t t) {
+        make_move_key(x);
+        const std::uint64_t id = t / 2;
+        templates_by_move_.insert(key_, std::span(&id, 1));
     }
 
     // Called at the start of a state while templates are off.
@@ -269,9 +333,13 @@ private:
     // Templates are keyed by residual ids, which lapse when a cache is trimmed: they start anew
     // then, and when there are many.
     void restart_stale_templates() {
+        if (templates_by_move_.words() >= max_templates_by_move) templates_by_move_.clear();
         if (sys_ws_->trims == seen_trims_ && goals_.resets() == seen_resets_ && next_template_ < max_templates) return;
         templates_.clear();
         next_template_ = 0;
+        classes_.clear();
+        next_class_ = 0;
+        templates_by_move_.clear();
         seen_trims_ = sys_ws_->trims;
         seen_resets_ = goals_.resets();
     }
@@ -301,6 +369,9 @@ private:
     }
 
     static constexpr std::uint64_t max_templates = std::uint64_t{1} << 16;
+    // fastslow_ICRA keeps 16 176 moves; gridworld_28 keeps 8 MiB less (and is 4 % faster) than
+    // with 2^16.
+    static constexpr std::uint64_t max_templates_by_move = std::uint64_t{1} << 14;
     static constexpr std::uint64_t template_trial = 512;
     static constexpr std::uint64_t min_hit_share = 16;
 
@@ -317,9 +388,12 @@ private:
     bool solvable_ = false, replies_known_ = false;  // of the current move's SYS_TRANS residuals
     bool reuse_replies_, templates_on_;
     std::uint64_t skipped_choices_ = 0, retry_after_ = 4096;  // while templates are off
-    detail::words_by_ids templates_;  // the template id by key_
+    detail::words_by_ids templates_;          // the template id by key_
+    detail::words_by_ids classes_;            // a state's class by its residuals
+    detail::words_by_ids templates_by_move_;  // the template id by class and move
     std::vector<std::uint32_t> key_;
-    std::uint64_t next_template_ = 0, seen_trims_ = 0, seen_resets_ = 0, template_lookups_ = 0, template_hits_ = 0;
+    std::uint32_t state_class_ = 0;
+    std::uint64_t next_template_ = 0, next_class_ = 0, seen_trims_ = 0, seen_resets_ = 0, template_lookups_ = 0, template_hits_ = 0;
 };
 
 // Choice ids by a hash of their replies: open addressing over the hashes, which several

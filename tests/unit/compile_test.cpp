@@ -42,6 +42,24 @@ void require_same_game(const game& a, const game& b) {
         for (std::size_t goal = 0; goal < a.goals(p).size(); ++goal) REQUIRE(a.goals(p)[goal] == b.goals(p)[goal]);
     }
 }
+
+// The game of `s` with every reply enumerated, on one thread.
+game compile_without_templates(const spec& s) {
+    compile_options enumerated;
+    enumerated.threads = 1;
+    enumerated.reuse_replies = false;
+    return compile(s, enumerated);
+}
+
+// Requires the games of `s` that copy replies, on one thread and on all, to be `a`.
+void require_same_with_templates(const spec& s, const game& a) {
+    for (unsigned threads : {1U, 0U}) {
+        compile_options copied;
+        copied.threads = threads;
+        copied.serial_below_edges = 0;
+        require_same_game(a, compile(s, copied));
+    }
+}
 }  // namespace
 
 TEST_CASE("an unconstrained game has every valuation, move and reply", "[compile]") {
@@ -269,20 +287,36 @@ x' = 0 | x = 7
 y' = x' + 1
 )",
                                         input_format::structuredslugs);
-    compile_options enumerated;
-    enumerated.threads = 1;
-    enumerated.reuse_replies = false;
-    const game a = compile(s, enumerated);
+    const game a = compile_without_templates(s);
     REQUIRE(a.num_choice_edges() == 64 * 7 + 64 * 8);  // states with y < 8 have 7 moves
     // A choice per x', and for x' != 0 one more from x = 7, where the assumption holds anyway.
     REQUIRE(a.num_choices() == 8 + 7);
     REQUIRE(a.num_replies() == (8 + 7) * 15);
-    for (unsigned threads : {1U, 0U}) {
-        compile_options copied;
-        copied.threads = threads;
-        copied.serial_below_edges = 0;
-        require_same_game(a, compile(s, copied));
-    }
+    require_same_with_templates(s, a);
+}
+
+TEST_CASE("moves that differ only in inputs the states leave out keep their own replies", "[compile]") {
+    // Nothing reads z's current value, so the states leave z out, but SYS_TRANS reads z': the
+    // moves of a state that differ only in z' have different replies. A reply template keyed by
+    // the values the states keep would hand one move the replies of another.
+    const spec s = gr1x::test::parse_ok(R"([INPUT]
+x:0...3
+z:0...3
+[OUTPUT]
+y:0...3
+[ENV_TRANS]
+x' != x
+[SYS_TRANS]
+y' != z'
+y' != x
+y' != y
+[SYS_LIVENESS]
+y = x
+)",
+                                        input_format::structuredslugs);
+    const game a = compile_without_templates(s);
+    REQUIRE(a.layout().stored == std::vector<bool>{true, false, true});
+    require_same_with_templates(s, a);
 }
 
 TEST_CASE("a state's moves come in the same order whatever its thread met before", "[compile]") {
