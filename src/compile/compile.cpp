@@ -199,8 +199,8 @@ public:
             for (std::size_t m = 0; m < moves_.size(); m += w) {
                 const std::span<const std::uint64_t> x(moves_.data() + m, w);
                 if (by_move && templates_on_) {
-                    if (const std::uint32_t known = template_of_move(x); known != no_template) {
-                        e.choice_templates.push_back(known);
+                    if (const std::optional<std::uint32_t> known = template_of_move(x)) {
+                        e.choice_templates.push_back(*known);
                         e.reply_counts.push_back(0);
                         continue;
                     }
@@ -216,7 +216,7 @@ public:
                     specialized = true;
                 }
                 const std::uint32_t t = solvable_ && templates_on_ ? reply_template(x) : no_template;
-                if (by_move && t != no_template) remember_move(x, t);
+                if (by_move && (t != no_template || !solvable_)) remember_move(x, t);
                 e.choice_templates.push_back(t);
                 if (copies_template(t)) {
                     e.reply_counts.push_back(0);
@@ -300,14 +300,16 @@ private:
         }
     }
 
-    // The copy of the template an earlier move of the same class and values had, or no_template
-    // (then reply_template looks the move up).
-    std::uint32_t template_of_move(std::span<const std::uint64_t> x) {
+    // What an earlier move of the same class and values had: a copy of its template, or
+    // no_template where it had no replies (SYS_TRANS false on it: cinderella_stepmother
+    // n5c2_7_by_4, 2.4 M of 13 M moves); nullopt for a move not met (then reply_template looks
+    // it up).
+    std::optional<std::uint32_t> template_of_move(std::span<const std::uint64_t> x) {
         make_move_key(x);
         const auto* known = templates_by_move_.find(key_);
-        if (!known) return no_template;
+        if (!known) return std::nullopt;
         note_template_lookup(true);
-        return 2 * static_cast<std::uint32_t>((*known)[0]) + 1;
+        return (*known)[0] == no_replies ? no_template : 2 * static_cast<std::uint32_t>((*known)[0]) + 1;
     }
 
     // Counts one move's lookup, by either key.
@@ -316,9 +318,10 @@ private:
         if (++template_lookups_ % template_trial == 0) templates_on_ = template_hits_ * min_hit_share >= template_lookups_;
     }
 
+    // Remembers the move's template t, or that it has no replies (t = no_template).
     void remember_move(std::span<const std::uint64_t> x, std::uint32_t t) {
         make_move_key(x);
-        const std::uint64_t id = t / 2;
+        const std::uint64_t id = t == no_template ? no_replies : t / 2;
         templates_by_move_.insert(key_, std::span(&id, 1));
     }
 
@@ -333,7 +336,7 @@ private:
     // Templates are keyed by residual ids, which lapse when a cache is trimmed: they start anew
     // then, and when there are many.
     void restart_stale_templates() {
-        if (templates_by_move_.words() >= max_templates_by_move) templates_by_move_.clear();
+        if (templates_by_move_.words() >= max_templates) templates_by_move_.clear();
         if (sys_ws_->trims == seen_trims_ && goals_.resets() == seen_resets_ && next_template_ < max_templates) return;
         templates_.clear();
         next_template_ = 0;
@@ -368,10 +371,11 @@ private:
         c_.forget(slots_, c_.n, goal_outputs_);
     }
 
+    // Templates, and the moves kept by class, start anew past this many: cinderella_stepmother
+    // n5c2_7_by_4 (13 M moves, 2 560 classes) took 1.13 s keeping 2^14 moves, 0.79 s keeping
+    // 2^16, 0.65 s keeping 2^18, where gridworld_40 took 9 % longer (a table past the caches).
     static constexpr std::uint64_t max_templates = std::uint64_t{1} << 16;
-    // fastslow_ICRA keeps 16 176 moves; gridworld_28 keeps 8 MiB less (and is 4 % faster) than
-    // with 2^16.
-    static constexpr std::uint64_t max_templates_by_move = std::uint64_t{1} << 14;
+    static constexpr std::uint64_t no_replies = ~std::uint64_t{0};  // in templates_by_move_
     static constexpr std::uint64_t template_trial = 512;
     static constexpr std::uint64_t min_hit_share = 16;
 
