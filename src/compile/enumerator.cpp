@@ -240,9 +240,9 @@ std::uint32_t section_solver::late_residual_of(workspace& ws, std::uint32_t part
     const std::optional<std::uint64_t> key = values_key(partial, ws.residuals[partial].support, slots, layout_,
                                                         [&](slot_id s) { return free_index_of_slot_[s] < 0; });
     if (!key) return ws.intern(specialize(ws.residuals[partial], slots));
-    if (auto it = ws.by_late_values.find(*key); it != ws.by_late_values.end()) return it->second;
+    if (const std::uint32_t known = ws.by_late_values.find(*key); known != id_by_key::absent) return known;
     const std::uint32_t id = ws.intern(specialize(ws.residuals[partial], slots));
-    ws.by_late_values.emplace(*key, id);
+    ws.by_late_values.insert(*key, id);
     return id;
 }
 

@@ -14,6 +14,7 @@
 // slots of one small group of the early residuals, solve() filters that group's solutions,
 // found once per prepare(), instead (see filter_early).
 
+#include "compile/id_by_key.hpp"
 #include "compile/program.hpp"
 #include "compile/words_by_ids.hpp"
 
@@ -140,7 +141,7 @@ public:
         std::vector<std::uint32_t> early_active;
         std::vector<std::uint32_t> late_partial;
         // Residual ids by (partial residual id, packed late values).
-        std::unordered_map<std::uint64_t, std::uint32_t> by_late_values;
+        id_by_key by_late_values;
 
         // The groups of the early residuals alone, for solve() to filter (filter_early), found
         // on first use after prepare(): per slot the group that may be filtered there (-1:
