@@ -174,10 +174,14 @@ public:
             const std::uint32_t choices = static_cast<std::uint32_t>(moves_.size() / w);
             if (c_.sys_trans->unsolvable(*sys_ws_)) {
                 // SYS_TRANS is false on the state itself: no move has a reply (networks.slugsin:
-                // 31 352 of 31 874 choices), and nothing reads a move's values.
-                e.choice_counts.push_back(choices);
-                e.reply_counts.insert(e.reply_counts.end(), choices, 0);
-                e.choice_templates.insert(e.choice_templates.end(), choices, no_template);
+                // 31 352 of 31 874 choices), and nothing reads a move's values. One choice
+                // without replies stands for them all: the merge would list the state's one
+                // shared choice without replies once anyway (factory_assembly 5x3_1_0errors: 9.1 M
+                // moves of 1.3 M such states).
+                const std::uint32_t empty = std::min(choices, 1U);
+                e.choice_counts.push_back(empty);
+                e.reply_counts.insert(e.reply_counts.end(), empty, 0);
+                e.choice_templates.insert(e.choice_templates.end(), empty, no_template);
                 continue;
             }
             state_goals_.resize(c_.step_goal_programs.size());
