@@ -344,7 +344,10 @@ void section_solver::search(workspace& ws, std::span<interval> slots, const std:
 // of their solutions, so of the moves and replies, and so of the game's numbering.
 void section_solver::group(workspace& ws, const std::vector<std::uint32_t>& ids,
                            std::vector<std::vector<std::uint32_t>>& groups) const {
-    std::vector<std::uint32_t> parent(ids.size());
+    // The scratch lives in the workspace: a call per state and move allocated three arrays
+    // (moving_obstacle 16x16_3glitches: 16 % of the time in here).
+    std::vector<std::uint32_t>& parent = ws.group_parent;
+    parent.resize(ids.size());
     std::iota(parent.begin(), parent.end(), 0U);
     for (std::uint32_t r = 0; r < ids.size(); ++r)
         for (slot_id s : ws.residuals[ids[r]].support) {
@@ -355,8 +358,10 @@ void section_solver::group(workspace& ws, const std::vector<std::uint32_t>& ids,
                 parent[find(parent, r)] = find(parent, static_cast<std::uint32_t>(holder));
         }
     // (smallest slot, root) per group; supports are sorted, so a residual's smallest slot is its first.
-    std::vector<std::pair<slot_id, std::uint32_t>> order;
-    std::vector<std::int32_t> group_of(ids.size(), -1);
+    std::vector<std::pair<slot_id, std::uint32_t>>& order = ws.group_order;
+    order.clear();
+    std::vector<std::int32_t>& group_of = ws.group_of;
+    group_of.assign(ids.size(), -1);
     for (std::uint32_t r = 0; r < ids.size(); ++r) {
         for (slot_id s : ws.residuals[ids[r]].support) ws.slot_holder[s] = -1;
         const std::uint32_t root = find(parent, r);

@@ -162,6 +162,9 @@ public:
         std::vector<std::int32_t> slot_holder;  // per slot, -1 between uses of group()
         std::vector<std::uint8_t> slot_read;    // per slot, 0 between uses of collect_parts()
         std::vector<std::vector<std::uint32_t>> groups;
+        std::vector<std::uint32_t> group_parent;  // group()'s
+        std::vector<std::pair<slot_id, std::uint32_t>> group_order;
+        std::vector<std::int32_t> group_of;
         std::vector<std::span<const std::uint64_t>> parts;
         std::vector<std::int32_t> late_groups;
         std::vector<interval> saved;
