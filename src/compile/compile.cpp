@@ -26,6 +26,7 @@
 #include <numeric>
 #include <optional>
 #include <string>
+#include <thread>
 #include <unordered_map>
 #include <utility>
 
@@ -557,7 +558,7 @@ private:
         std::uint32_t first = begin;
         while (first < end && !pipeline_pays(end - first)) {
             const std::uint32_t count = std::min(next_batch_states_.load(std::memory_order_relaxed), end - first);
-            serial_expert_->expand(*batch(ring_[0], first, count));
+            own_expander().expand(*batch(ring_[0], first, count));
             merge(ring_[0]);
             first += count;
         }
@@ -576,9 +577,21 @@ private:
         return options_.threads != 1 && left > batch_states && enumerated_ >= options_.serial_below_edges;
     }
 
+    // The calling thread's expander. It goes on into the pipeline, with its templates and
+    // caches, instead of idling beside a new one there (gridworld_28: 76 -> 66 MiB peak).
+    expander& own_expander() { return experts_ ? experts_->local() : *serial_expert_; }
+
     template <class Batch>
     void expand_in_pipeline(std::uint32_t begin, std::uint32_t end, Batch& batch) {
-        if (!experts_) experts_.emplace([this] { return expander(c_, next_expander_++, options_.reuse_replies); });
+        if (!experts_) {
+            experts_.emplace([this] {
+                if (!serial_expert_ || std::this_thread::get_id() != builder_thread_)
+                    return expander(c_, next_expander_++, options_.reuse_replies);
+                expander own = std::move(*serial_expert_);
+                serial_expert_.reset();
+                return own;
+            });
+        }
         ring_.resize(std::max(ring_.size(), 2 * static_cast<std::size_t>(tbb::this_task_arena::max_concurrency())));
         ring_bytes_.resize(ring_.size());
         // At most ring_.size() batches are in flight and they finish in order, so batch k can
@@ -880,7 +893,8 @@ private:
     std::atomic<std::uint32_t> next_expander_ = 0;  // numbers the expanders
     const compile_options& options_;
     detail::state_table table_;
-    std::optional<expander> serial_expert_;                           // expands on the calling thread
+    std::optional<expander> serial_expert_;                           // expands on the calling thread, until experts_ take it
+    std::thread::id builder_thread_ = std::this_thread::get_id();
     std::optional<tbb::enumerable_thread_specific<expander>> experts_;  // made when a level is expanded in parallel
     bool parallel_ = false;                                           // whether one was
     game_parts parts_;
