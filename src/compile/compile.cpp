@@ -578,7 +578,7 @@ private:
     }
 
     // The calling thread's expander. It goes on into the pipeline, with its templates and
-    // caches, instead of idling beside a new one there (gridworld_28: 76 -> 66 MiB peak).
+    // caches, instead of idling beside a new one there (gridworld_28: 74.6 -> 64.4 MiB peak).
     expander& own_expander() { return experts_ ? experts_->local() : *serial_expert_; }
 
     template <class Batch>
