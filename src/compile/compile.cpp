@@ -203,7 +203,8 @@ public:
             e.choice_counts.push_back(choices);
             for (std::size_t m = 0; m < moves_.size(); m += w) {
                 const std::span<const std::uint64_t> x(moves_.data() + m, w);
-                if (by_move && templates_on_) {
+                const bool looked_up = by_move && templates_on_;  // then move_key_ is this move's
+                if (looked_up) {
                     if (const std::optional<std::uint32_t> known = template_of_move(x)) {
                         e.choice_templates.push_back(*known);
                         e.reply_counts.push_back(0);
@@ -221,7 +222,7 @@ public:
                     specialized = true;
                 }
                 const std::uint32_t t = solvable_ && templates_on_ ? reply_template(x) : no_template;
-                if (by_move && (t != no_template || !solvable_)) remember_move(x, t);
+                if (looked_up && (t != no_template || !solvable_)) remember_move(t);
                 e.choice_templates.push_back(t);
                 if (copies_template(t)) {
                     e.reply_counts.push_back(0);
@@ -295,13 +296,13 @@ private:
         state_class_ = static_cast<std::uint32_t>(id);
     }
 
-    // The move's key: its class and all its values (those the states leave out included, which
-    // SYS_TRANS and the step goals may read).
+    // The move's key, in move_key_: its class and all its values (those the states leave out
+    // included, which SYS_TRANS and the step goals may read).
     void make_move_key(std::span<const std::uint64_t> x) {
-        key_.assign(1, state_class_);
+        move_key_.assign(1, state_class_);
         for (std::uint64_t word : x) {
-            key_.push_back(static_cast<std::uint32_t>(word));
-            key_.push_back(static_cast<std::uint32_t>(word >> 32));
+            move_key_.push_back(static_cast<std::uint32_t>(word));
+            move_key_.push_back(static_cast<std::uint32_t>(word >> 32));
         }
     }
 
@@ -311,7 +312,7 @@ private:
     // it up).
     std::optional<std::uint32_t> template_of_move(std::span<const std::uint64_t> x) {
         make_move_key(x);
-        const auto* known = templates_by_move_.find(key_);
+        const auto* known = templates_by_move_.find(move_key_);
         if (!known) return std::nullopt;
         note_template_lookup(true);
         return (*known)[0] == no_replies ? no_template : 2 * static_cast<std::uint32_t>((*known)[0]) + 1;
@@ -323,11 +324,11 @@ private:
         if (++template_lookups_ % template_trial == 0) templates_on_ = template_hits_ * min_hit_share >= template_lookups_;
     }
 
-    // Remembers the move's template t, or that it has no replies (t = no_template).
-    void remember_move(std::span<const std::uint64_t> x, std::uint32_t t) {
-        make_move_key(x);
+    // Remembers the template t of the move template_of_move() did not find, or that it has no
+    // replies (t = no_template).
+    void remember_move(std::uint32_t t) {
         const std::uint64_t id = t == no_template ? no_replies : t / 2;
-        templates_by_move_.insert(key_, std::span(&id, 1));
+        templates_by_move_.insert(move_key_, std::span(&id, 1));
     }
 
     // Called at the start of a state while templates are off.
@@ -400,7 +401,7 @@ private:
     detail::words_by_ids templates_;          // the template id by key_
     detail::words_by_ids classes_;            // a state's class by its residuals
     detail::words_by_ids templates_by_move_;  // the template id by class and move
-    std::vector<std::uint32_t> key_;
+    std::vector<std::uint32_t> key_, move_key_;
     std::uint32_t state_class_ = 0;
     std::uint64_t next_template_ = 0, next_class_ = 0, seen_trims_ = 0, seen_resets_ = 0, template_lookups_ = 0, template_hits_ = 0;
 };

@@ -381,11 +381,11 @@ void section_solver::group(workspace& ws, const std::vector<std::uint32_t>& ids,
 }
 
 // The parts whose product is the solution set of `ids` over the slots `in_play`: the
-// solutions of each group of residuals (`groups`, found here unless `grouped`), then every
-// value of each slot that none of them reads. False when some group has no solution.
+// solutions of each of `groups` (group() of `ids`), then every value of each slot that none of
+// them reads. False when some group has no solution.
 bool section_solver::collect_parts(workspace& ws, std::span<interval> slots, const std::vector<std::uint32_t>& ids,
-                                   const std::vector<slot_id>& in_play, std::vector<std::vector<std::uint32_t>>& groups,
-                                   std::vector<std::span<const std::uint64_t>>& parts, bool grouped) const {
+                                   const std::vector<slot_id>& in_play, const std::vector<std::vector<std::uint32_t>>& groups,
+                                   std::vector<std::span<const std::uint64_t>>& parts) const {
     // The unread slots first: the scratch marks must be clear again before the recursion.
     for (std::uint32_t r : ids)
         for (slot_id s : ws.residuals[r].support) ws.slot_read[s] = 1;
@@ -394,7 +394,6 @@ bool section_solver::collect_parts(workspace& ws, std::span<interval> slots, con
         if (!ws.slot_read[s]) unread.push_back(s);
     for (std::uint32_t r : ids)
         for (slot_id s : ws.residuals[r].support) ws.slot_read[s] = 0;
-    if (!grouped) group(ws, ids, groups);
     for (const std::vector<std::uint32_t>& members : groups) {
         const std::span<const std::uint64_t> solutions = solutions_of(ws, slots, members);
         if (solutions.empty()) return false;
@@ -465,6 +464,7 @@ std::span<const std::uint64_t> section_solver::solutions_of(workspace& ws, std::
         // The other slots: groups of the specialized residuals, and slots nothing reads any more.
         std::vector<std::span<const std::uint64_t>> parts;
         std::vector<std::vector<std::uint32_t>> groups;
+        group(ws, next, groups);
         if (!collect_parts(ws, slots, next, others, groups, parts)) return;
         std::vector<std::uint64_t> prefix(w, 0);
         layout_.store(prefix, v % num_vars_, x);
@@ -535,9 +535,9 @@ bool section_solver::filter_early(workspace& ws, std::span<interval> slots, bool
     }
     if (!ws.early_parts_known) {
         ws.early_parts.clear();
-        // find_early_groups() grouped them (moving_obstacle 8x8_1glitches spent 28 % of its time
-        // grouping, half of it grouping the same residuals again here).
-        ws.early_solvable = collect_parts(ws, slots, ws.early_active, free_slots_, ws.early_groups, ws.early_parts, true);
+        // In the groups find_early_groups() found (moving_obstacle 8x8_1glitches spent 28 % of
+        // its time grouping, half of it grouping the same residuals again here).
+        ws.early_solvable = collect_parts(ws, slots, ws.early_active, free_slots_, ws.early_groups, ws.early_parts);
         ws.early_parts_known = true;
     }
     solvable = ws.early_solvable;
@@ -602,8 +602,10 @@ void section_solver::solve_specialized(workspace& ws, std::span<interval> slots,
     const std::size_t first = out.size();
     ws.parts.clear();
     bool solvable = false;
-    if (!(ws.filter_on && filter_early(ws, slots, solvable)))
+    if (!(ws.filter_on && filter_early(ws, slots, solvable))) {
+        group(ws, ws.active, ws.groups);
         solvable = collect_parts(ws, slots, ws.active, free_slots_, ws.groups, ws.parts);
+    }
     if (solvable) {
         const std::vector<std::uint64_t> nothing(layout_.words, 0);
         append_product(ws.parts, nothing, out);

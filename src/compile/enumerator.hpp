@@ -211,8 +211,8 @@ private:
                 const std::vector<std::uint32_t>& ids, std::vector<std::uint64_t>& solutions) const;
     void group(workspace& ws, const std::vector<std::uint32_t>& ids, std::vector<std::vector<std::uint32_t>>& groups) const;
     bool collect_parts(workspace& ws, std::span<interval> slots, const std::vector<std::uint32_t>& ids,
-                       const std::vector<slot_id>& in_play, std::vector<std::vector<std::uint32_t>>& groups,
-                       std::vector<std::span<const std::uint64_t>>& parts, bool grouped = false) const;
+                       const std::vector<slot_id>& in_play, const std::vector<std::vector<std::uint32_t>>& groups,
+                       std::vector<std::span<const std::uint64_t>>& parts) const;
     bool filter_early(workspace& ws, std::span<interval> slots, bool& solvable) const;
     void find_early_groups(workspace& ws) const;
     void append_product(std::span<const std::span<const std::uint64_t>> parts, std::span<const std::uint64_t> prefix,
