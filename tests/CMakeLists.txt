@@ -18,6 +18,7 @@ add_executable(gr1x_tests
   unit/parse_structuredslugs_test.cpp
   unit/program_test.cpp
   unit/words_by_ids_test.cpp
+  unit/id_by_key_test.cpp
   unit/chunked_vector_test.cpp
   unit/state_set_test.cpp
   unit/game_test.cpp

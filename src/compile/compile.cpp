@@ -1,6 +1,7 @@
 #include "compile/chunked_vector.hpp"
 #include "compile/compiled_spec.hpp"
 #include "compile/enumerator.hpp"
+#include "compile/id_by_key.hpp"
 #include "compile/program.hpp"
 #include "compile/state_table.hpp"
 #include "core/arena.hpp"
@@ -156,7 +157,8 @@ public:
           sys_ws_(c.sys_trans->make_workspace()),
           goals_(c),
           reuse_replies_(reuse_replies),
-          templates_on_(reuse_replies) {}
+          templates_on_(reuse_replies),
+          templates_by_move_(1 + 2 * c.layout.words) {}
 
     void expand(expansion& e) {
         e.expander = index_;
@@ -197,13 +199,13 @@ public:
             // and without step goals nothing reads a move's values.
             const bool replies_per_move = c_.sys_trans->reads_late_slots(*sys_ws_);
             const bool load_moves = replies_per_move || !goals_per_move_.empty();
-            const bool by_move = templates_on_ && load_moves;  // see note_state_class
-            if (by_move) note_state_class();
+            const bool classed = templates_on_;  // then state_class_ is this state's
+            if (classed) note_state_class();
             bool specialized = false;  // SYS_TRANS to this state's moves
             e.choice_counts.push_back(choices);
             for (std::size_t m = 0; m < moves_.size(); m += w) {
                 const std::span<const std::uint64_t> x(moves_.data() + m, w);
-                const bool looked_up = by_move && templates_on_;  // then move_key_ is this move's
+                const bool looked_up = classed && templates_on_;  // then move_key_ is this move's
                 if (looked_up) {
                     if (const std::optional<std::uint32_t> known = template_of_move(x)) {
                         e.choice_templates.push_back(*known);
@@ -279,8 +281,9 @@ private:
     // specialized to it: by the residuals the state left (its class) and the move's values.
     // Moves of one class and the same values are looked up by those first, sparing the
     // specializations, which cost more than the lookup (fastslow_ICRA: 17 residuals a move,
-    // and 47 % of its moves meet an earlier one so). Only where a move's values are read at all:
-    // otherwise the templates' own lookup costs the same.
+    // and 47 % of its moves meet an earlier one so). Also where nothing reads a move's values:
+    // this key is short and its table keeps it in the slot, where the templates' key holds every
+    // residual and their table three cache misses away (lift_12: 6.3 M moves, 6 % faster).
     void note_state_class() {
         key_.assign(sys_ws_->early_active.begin(), sys_ws_->early_active.end());
         key_.push_back(no_template);  // a separator no residual id equals
@@ -312,10 +315,10 @@ private:
     // it up).
     std::optional<std::uint32_t> template_of_move(std::span<const std::uint64_t> x) {
         make_move_key(x);
-        const auto* known = templates_by_move_.find(move_key_);
-        if (!known) return std::nullopt;
+        const std::uint32_t known = templates_by_move_.find(move_key_);
+        if (known == detail::id_by_key::absent) return std::nullopt;
         note_template_lookup(true);
-        return (*known)[0] == no_replies ? no_template : 2 * static_cast<std::uint32_t>((*known)[0]) + 1;
+        return known == no_replies ? no_template : 2 * known + 1;
     }
 
     // Counts one move's lookup, by either key.
@@ -327,8 +330,7 @@ private:
     // Remembers the template t of the move template_of_move() did not find, or that it has no
     // replies (t = no_template).
     void remember_move(std::uint32_t t) {
-        const std::uint64_t id = t == no_template ? no_replies : t / 2;
-        templates_by_move_.insert(move_key_, std::span(&id, 1));
+        templates_by_move_.insert(move_key_, t == no_template ? no_replies : t / 2);
     }
 
     // Called at the start of a state while templates are off.
@@ -342,7 +344,7 @@ private:
     // Templates are keyed by residual ids, which lapse when a cache is trimmed: they start anew
     // then, and when there are many.
     void restart_stale_templates() {
-        if (templates_by_move_.words() >= max_templates) templates_by_move_.clear();
+        if (templates_by_move_.size() >= max_templates) templates_by_move_.clear();
         if (sys_ws_->trims == seen_trims_ && goals_.resets() == seen_resets_ && next_template_ < max_templates) return;
         templates_.clear();
         next_template_ = 0;
@@ -381,7 +383,7 @@ private:
     // n5c2_7_by_4 (13 M moves, 2 560 classes) took 1.13 s keeping 2^14 moves, 0.79 s keeping
     // 2^16, 0.65 s keeping 2^18, where gridworld_40 took 9 % longer (a table past the caches).
     static constexpr std::uint64_t max_templates = std::uint64_t{1} << 16;
-    static constexpr std::uint64_t no_replies = ~std::uint64_t{0};  // in templates_by_move_
+    static constexpr std::uint32_t no_replies = detail::id_by_key::absent - 1;  // in templates_by_move_
     static constexpr std::uint64_t template_trial = 512;
     static constexpr std::uint64_t min_hit_share = 16;
 
@@ -400,7 +402,7 @@ private:
     std::uint64_t skipped_choices_ = 0, retry_after_ = 4096;  // while templates are off
     detail::words_by_ids templates_;          // the template id by key_
     detail::words_by_ids classes_;            // a state's class by its residuals
-    detail::words_by_ids templates_by_move_;  // the template id by class and move
+    detail::id_by_key templates_by_move_;     // the template id by class and move
     std::vector<std::uint32_t> key_, move_key_;
     std::uint32_t state_class_ = 0;
     std::uint64_t next_template_ = 0, next_class_ = 0, seen_trims_ = 0, seen_resets_ = 0, template_lookups_ = 0, template_hits_ = 0;

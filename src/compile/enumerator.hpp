@@ -141,7 +141,7 @@ public:
         std::vector<std::uint32_t> early_active;
         std::vector<std::uint32_t> late_partial;
         // Residual ids by (partial residual id, packed late values).
-        id_by_key by_late_values;
+        id_by_key by_late_values{2};
 
         // The groups of the early residuals alone, for solve() to filter (filter_early), found
         // on first use after prepare(): per slot the group that may be filtered there (-1:
