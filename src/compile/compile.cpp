@@ -45,7 +45,7 @@ struct expansion {
     std::uint32_t state_count = 0;
     std::span<const std::uint64_t> packed;      // the states to expand
     std::vector<std::uint32_t> choice_counts;   // per state
-    std::vector<std::uint32_t> reply_counts;    // per choice
+    std::vector<std::uint32_t> reply_counts;    // per choice that lists its replies (copies none)
     std::vector<std::uint64_t> targets;         // words per reply
     std::vector<std::uint64_t> target_hashes;   // per reply, for the state table
     std::vector<bool> step_goal_bits;           // per reply, per step goal
@@ -209,7 +209,7 @@ public:
                 if (looked_up) {
                     if (const std::optional<std::uint32_t> known = template_of_move(x)) {
                         e.choice_templates.push_back(*known);
-                        e.reply_counts.push_back(0);
+                        if (!copies_template(*known)) e.reply_counts.push_back(0);  // a move without replies
                         continue;
                     }
                 }
@@ -227,7 +227,6 @@ public:
                 if (looked_up && (t != no_template || !solvable_)) remember_move(t);
                 e.choice_templates.push_back(t);
                 if (copies_template(t)) {
-                    e.reply_counts.push_back(0);
                     if (load_moves) c_.forget(slots_, c_.n, c_.inputs);
                     continue;
                 }
@@ -626,7 +625,7 @@ private:
     void merge(const expansion& e) {
         const std::uint32_t w = c_.layout.words;
         const bool dedupe = c_.drops_variables();
-        std::size_t choice = 0, reply = 0, bit = 0;
+        std::size_t choice = 0, listing = 0, reply = 0, bit = 0;  // listing: choices that list their replies
         const std::size_t nbits = step_bits_.size();
         if (templates_.size() <= e.expander) templates_.resize(e.expander + 1);
         // An expander's batches are merged in the order it made them, so the choice that makes a
@@ -644,7 +643,7 @@ private:
                     add_to_state(share_ ? note_shared(made) : copy_choice(made));
                     continue;
                 }
-                const std::uint32_t replies = e.reply_counts[choice];
+                const std::uint32_t replies = e.reply_counts[listing++];
                 check_edge_capacity(replies);
                 enumerated_ += replies + 1;
                 ++serial_;
