@@ -35,7 +35,10 @@ public:
 
     /// Stores `id` (not `absent`) for `key`, which must be absent.
     void insert(std::span<const std::uint32_t> key, std::uint32_t id) {
-        if (2 * (size() + 1) > slots_.size()) grow();
+        // At most a quarter of the slots in use: a probe that meets another key costs a cache
+        // miss on its entry (half full, cinderella_stepmother n5c2_7_by_4 took 8 % longer, lift_12
+        // 5 %; an eighth full, the index outgrew the caches).
+        if (4 * (size() + 1) > slots_.size()) grow();
         slots_[free_slot(key)] = static_cast<std::uint32_t>(size());
         entries_.insert(entries_.end(), key.begin(), key.end());
         entries_.push_back(id);
