@@ -343,7 +343,7 @@ private:
     // Templates are keyed by residual ids, which lapse when a cache is trimmed: they start anew
     // then, and when there are many.
     void restart_stale_templates() {
-        if (templates_by_move_.size() >= max_templates) templates_by_move_.clear();
+        if (templates_by_move_.size() >= max_moves_kept) templates_by_move_.clear();
         if (sys_ws_->trims == seen_trims_ && goals_.resets() == seen_resets_ && next_template_ < max_templates) return;
         templates_.clear();
         next_template_ = 0;
@@ -378,10 +378,12 @@ private:
         c_.forget(slots_, c_.n, goal_outputs_);
     }
 
-    // Templates, and the moves kept by class, start anew past this many: cinderella_stepmother
-    // n5c2_7_by_4 (13 M moves, 2 560 classes) took 1.13 s keeping 2^14 moves, 0.79 s keeping
-    // 2^16, 0.65 s keeping 2^18, where gridworld_40 took 9 % longer (a table past the caches).
+    // Templates start anew past max_templates, the moves kept by class past max_moves_kept.
+    // cinderella_stepmother n5c2_7_by_4 has 13 M moves of 2 560 classes; on one thread it took
+    // 1.07 s keeping 2^16 moves and 0.74 s keeping 2^18, where gridworld_40 took 1-3 % longer
+    // and the peak grew by 16 MiB (with words_by_ids for the moves, 2^18 cost gridworld_40 9 %).
     static constexpr std::uint64_t max_templates = std::uint64_t{1} << 16;
+    static constexpr std::uint64_t max_moves_kept = std::uint64_t{1} << 18;
     static constexpr std::uint32_t no_replies = detail::id_by_key::absent - 1;  // in templates_by_move_
     static constexpr std::uint64_t template_trial = 512;
     static constexpr std::uint64_t min_hit_share = 16;
