@@ -4,7 +4,7 @@
 // open-addressed index of entry numbers over the entries, each its key's words then its id, in
 // the order they were inserted: moves mostly meet entries made shortly before, which then lie
 // near each other, and the index (4 bytes a slot) stays in the caches where a table with the
-// entries in its slots did not (cinderella_stepmother n5c2_7_by_4: 13 % slower, 4 MiB of slots).
+// entries in its slots did not (cinderella_stepmother n5c2_7_by_4: 11 % slower, 4 MiB of slots).
 // std::unordered_map divided by a prime twice and followed a node (the same spec: half of
 // late_residual_of's time); words_by_ids, for keys of any length, keeps them apart from its
 // entries, one cache miss more (lift_12: 6 % slower).
