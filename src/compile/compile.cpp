@@ -280,9 +280,9 @@ private:
     // specialized to it: by the residuals the state left (its class) and the move's values.
     // Moves of one class and the same values are looked up by those first, sparing the
     // specializations, which cost more than the lookup (fastslow_ICRA: 17 residuals a move,
-    // and 47 % of its moves meet an earlier one so). Also where nothing reads a move's values:
-    // this key is short and its table keeps it in the slot, where the templates' key holds every
-    // residual and their table three cache misses away (lift_12: 6.3 M moves, 6 % faster).
+    // and 47 % of its moves meet an earlier one so). Also where nothing reads a move's values
+    // (lift_12's 6.3 M moves): this key is short and its table a cache miss nearer, where the
+    // templates' key holds every residual.
     void note_state_class() {
         key_.assign(sys_ws_->early_active.begin(), sys_ws_->early_active.end());
         key_.push_back(no_template);  // a separator no residual id equals

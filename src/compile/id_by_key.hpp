@@ -7,7 +7,7 @@
 // entries in its slots did not (cinderella_stepmother n5c2_7_by_4: 11 % slower, 4 MiB of slots).
 // std::unordered_map divided by a prime twice and followed a node (the same spec: half of
 // late_residual_of's time); words_by_ids, for keys of any length, keeps them apart from its
-// entries, one cache miss more (lift_12: 6 % slower).
+// entries, one cache miss more (lift_12 on one thread: 4 % slower).
 
 #include <algorithm>
 #include <array>
