@@ -9,6 +9,8 @@
 // late_residual_of's time); words_by_ids, for keys of any length, keeps them apart from its
 // entries, one cache miss more (lift_12 on one thread: 4 % slower).
 
+#include "compile/same_ids.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -29,7 +31,7 @@ public:
         for (std::size_t i = slot_of(key);; i = next(i)) {
             if (slots_[i] == absent) return absent;
             const std::uint32_t* e = entry(slots_[i]);
-            if (same(key, e)) return e[key.size()];
+            if (same_ids(key, e)) return e[key.size()];
         }
     }
 
@@ -60,13 +62,6 @@ public:
 private:
     std::size_t next(std::size_t i) const { return (i + 1) & (slots_.size() - 1); }
     const std::uint32_t* entry(std::uint32_t k) const { return entries_.data() + std::size_t{k} * stride_; }
-
-    // A plain loop: std::equal calls memcmp, which costs more than comparing a few words.
-    static bool same(std::span<const std::uint32_t> key, const std::uint32_t* stored) {
-        for (std::size_t i = 0; i < key.size(); ++i)
-            if (key[i] != stored[i]) return false;
-        return true;
-    }
 
     static std::array<std::uint32_t, 2> split(std::uint64_t key) {
         return {static_cast<std::uint32_t>(key), static_cast<std::uint32_t>(key >> 32)};

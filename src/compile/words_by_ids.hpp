@@ -5,6 +5,8 @@
 // keyed by vectors spent more time in malloc and rehashing than in the lookups themselves.
 // Values stay where they are until clear(), so spans to them may be held across inserts.
 
+#include "compile/same_ids.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <memory>
@@ -61,14 +63,6 @@ private:
         std::uint32_t key_length;
         std::span<const std::uint64_t> value;
     };
-
-    // A plain loop: keys are a few ids long, where std::equal's call of memcmp cost more than
-    // the comparison (lift_12's reply templates: 9 % of the time in memcmp).
-    static bool same_ids(std::span<const std::uint32_t> key, const std::uint32_t* stored) {
-        for (std::size_t i = 0; i < key.size(); ++i)
-            if (key[i] != stored[i]) return false;
-        return true;
-    }
 
     static std::uint64_t hash(std::span<const std::uint32_t> key) {
         std::uint64_t h = key.size() * 0x9e3779b97f4a7c15ULL;
