@@ -52,9 +52,11 @@ add_library(gr1x_lib
   src/compile/compiled_spec.cpp
   src/compile/compile.cpp
   src/compile/stepper.cpp
+  src/compile/successors.cpp
   src/game/game.cpp
   src/solve/attractor.cpp
   src/solve/solve.cpp
+  src/solve/on_the_fly.cpp
   src/strategy/strategy.cpp
   src/strategy/strategy_io.cpp
   src/verify/verify.cpp
@@ -87,6 +89,7 @@ target_sources(gr1x_lib PUBLIC FILE_SET HEADERS BASE_DIRS include FILES
   include/gr1x/compile.hpp
   include/gr1x/stepper.hpp
   include/gr1x/solve.hpp
+  include/gr1x/on_the_fly.hpp
   include/gr1x/strategy.hpp
   include/gr1x/strategy_io.hpp
   include/gr1x/verify.hpp

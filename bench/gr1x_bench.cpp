@@ -65,6 +65,7 @@ struct options {
     std::string init = "ae";
     std::optional<std::string> threads;
     std::optional<std::string> max_memory;
+    bool on_the_fly = false;
     std::optional<fs::path> expected;
     bool markdown = false;
     std::vector<std::string> inputs;
@@ -108,6 +109,9 @@ void add_options(CLI::App& app, options& o) {
     app.add_option("--max-memory", o.max_memory, "passed to gr1x (default: gr1x's default, 3/4 of the RAM)")
         ->type_name("MIB")
         ->check(non_negative_integer, "UINT");
+    app.add_flag("--on-the-fly", o.on_the_fly,
+                 "passed to gr1x: safety specs are solved exploring only the states the verdict needs (the counts "
+                 "are then of the explored part)");
     app.add_option("--expected", o.expected,
                    "slugs' EXPECTED.md: adds expected verdict, MATCH/MISMATCH, slugs seconds")
         ->type_name("FILE");
@@ -417,7 +421,10 @@ row make_row(const spec_file& spec, const child_result& c, double timeout) {
         r.compile_s = seconds("compile");
         r.solve_s = seconds("solve");
         r.complete = !(j.contains("complete") && j["complete"].is_boolean() && !j["complete"].get<bool>());
-        if (!r.complete) r.note = "solver stopped early";
+        if (j.value("solver", "") == "on-the-fly")
+            r.note = "on the fly: " + std::to_string(j.value("expanded_states", std::uint64_t{0})) + " states expanded";
+        else if (!r.complete)
+            r.note = "solver stopped early";
         return r;
     }
     r.verdict = c.exit_code == exit_limit ? outcome::limit : outcome::error;
@@ -557,9 +564,10 @@ int run(const options& o) {
     const table out(o.markdown, columns);
 
     const std::string settings =
-        fmt::format("gr1x_bench: {} specs, gr1x = {}, --init {}, --threads {}, --max-memory {}, timeout {:g} s, "
+        fmt::format("gr1x_bench: {} specs, gr1x = {}, --init {}, --threads {}, --max-memory {}{}, timeout {:g} s, "
                     "{} run{} each{}",
                     specs.size(), o.gr1x, o.init, o.threads.value_or("default"), o.max_memory.value_or("default"),
+                    o.on_the_fly ? ", --on-the-fly" : "",
                     o.timeout, o.runs, o.runs == 1 ? "" : "s", o.runs == 1 ? "" : " (the row of median wall time)");
     std::puts(o.markdown ? ("*" + settings + "*\n").c_str() : (settings + "\n").c_str());
     out.header();
@@ -569,6 +577,7 @@ int run(const options& o) {
         std::vector<std::string> argv = {o.gr1x, "check", spec.path.string(), "--json", "--quiet", "--init", o.init};
         if (o.threads) argv.insert(argv.end(), {"--threads", *o.threads});
         if (o.max_memory) argv.insert(argv.end(), {"--max-memory", *o.max_memory});
+        if (o.on_the_fly) argv.push_back("--on-the-fly");
         row r = median_run(spec, argv, o);
         if (expected) {
             const expectation* e = find_expectation(*expected, spec.path);

@@ -25,6 +25,7 @@ add_executable(gr1x_tests
   unit/compile_test.cpp
   unit/solve_test.cpp
   unit/random_differential_test.cpp
+  unit/on_the_fly_test.cpp
   unit/strategy_test.cpp
   unit/workspace_test.cpp
   unit/structured_english_test.cpp

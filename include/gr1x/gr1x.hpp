@@ -15,6 +15,7 @@
 #include <gr1x/expr.hpp>
 #include <gr1x/game.hpp>
 #include <gr1x/generate.hpp>
+#include <gr1x/on_the_fly.hpp>
 #include <gr1x/parse.hpp>
 #include <gr1x/solve.hpp>
 #include <gr1x/spec.hpp>

@@ -58,6 +58,33 @@ TEST_CASE("check --json prints the contract's fields", "[cli]") {
     CHECK(full.at("winning_initial_states") == 0);
 }
 
+TEST_CASE("check --on-the-fly explores safety specs and builds the whole game for the others", "[cli][on_the_fly]") {
+    // The system must step around a ring of 100 values: every state is needed.
+    const std::string ring = write_temp("ring.structuredslugs",
+                                        "[OUTPUT]\nx:0...99\n[SYS_INIT]\nx = 0\n[SYS_TRANS]\nx < 99 -> x' = x + 1\nx = 99 -> x' = 0\n");
+    auto r = run_process(gr1x_cli + " check --on-the-fly --json " + ring);
+    REQUIRE(r.exit_code == 10);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j.at("solver") == "on-the-fly");
+    CHECK(j.at("states") == 100);
+    CHECK(j.at("expanded_states") == 100);
+    CHECK(j.at("initial_states") == 1);
+    CHECK(j.at("complete") == false);
+    CHECK(j.at("winning_initial_states").is_null());
+    CHECK(j.at("seconds").at("solve").get<double>() >= 0);
+    auto text = run_process(gr1x_cli + " check --on-the-fly " + ring);
+    CHECK(first_line(text.out) == "REALIZABLE");
+    CHECK(text.out.find("explored: 100 states discovered, 100 expanded") != std::string::npos);
+    CHECK(run_process(gr1x_cli + " check --on-the-fly --max-states 50 " + ring).exit_code == 3);
+    const std::string forced = write_temp("forced.structuredslugs", "[INPUT]\na\n[OUTPUT]\nb\n[SYS_INIT]\n!b\n[SYS_TRANS]\nb' <-> a'\n!(b & b')\n");
+    CHECK(run_process(gr1x_cli + " check --on-the-fly " + forced).exit_code == 20);
+    // A real guarantee: the whole game decides, and says so.
+    auto live = run_process(gr1x_cli + " check --on-the-fly --json " + write_temp("u.structuredslugs", unrealizable));
+    CHECK(live.exit_code == 20);
+    CHECK(live.err.find("building the whole game") != std::string::npos);
+    CHECK_FALSE(nlohmann::json::parse(live.out).contains("solver"));
+}
+
 TEST_CASE("bad input exits 1 with FILE:LINE:COL diagnostics and no verdict", "[cli]") {
     const std::string bad = write_temp("bad.structuredslugs", "[INPUT]\nx:0...3\n[SYS_TRANS]\nx = y\n");
     auto r = run_process(gr1x_cli + " check " + bad);

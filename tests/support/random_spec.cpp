@@ -3,7 +3,9 @@
 #include "support/random_spec.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -525,6 +527,20 @@ random_spec make_random_spec(std::uint64_t seed, input_format format) { return g
 random_spec make_random_spec(std::uint64_t seed) {
     std::mt19937_64 pick(seed ^ 0x5eed5eed5eed5eedULL);
     return make_random_spec(seed, pick() % 2 == 0 ? input_format::slugsin : input_format::structuredslugs);
+}
+
+std::string describe(const random_spec& r) {
+    std::ostringstream s;
+    s << "seed " << r.seed << " (" << format_name(r.format) << "; reproduce with make_random_spec(" << r.seed
+      << "))\n----- spec text -----\n"
+      << r.text << "----- end of spec -----";
+    return s.str();
+}
+
+std::uint64_t seed_setting(const char* name, std::uint64_t fallback) {
+    const char* text = std::getenv(name);
+    if (text == nullptr || *text == '\0') return fallback;
+    return std::strtoull(text, nullptr, 10);
 }
 
 }  // namespace gr1x::test

@@ -89,4 +89,11 @@ random_spec make_random_spec(std::uint64_t seed);
 /// The spec of `seed` in the given format.
 random_spec make_random_spec(std::uint64_t seed, input_format format);
 
+/// The seed, format and whole text of a spec, for a failure message.
+std::string describe(const random_spec& r);
+
+/// The number in environment variable `name`, or `fallback` when it is unset: the tests' seed
+/// ranges (GR1X_RANDOM_FIRST_SEED, GR1X_RANDOM_SEEDS: e.g. a long hunt with a million seeds).
+std::uint64_t seed_setting(const char* name, std::uint64_t fallback);
+
 }  // namespace gr1x::test

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -61,10 +62,15 @@ std::vector<std::pair<fs::path, input_format>> inputs_of(const fs::path& root, c
 constexpr std::uint64_t max_states = 400'000;
 constexpr std::uint64_t max_memory = std::uint64_t{512} << 20;
 
+enum class decide { game, game_and_machines, on_the_fly };
+
 // Decides every row of the table whose files match `filter`; specs beyond the limits below are
 // listed, not failed, and the count of decided specs must reach `min_decided`. With
-// `with_machines`, each decided spec's strategy or counterstrategy must pass the verifier.
-void check_corpus(bool (*filter)(const std::string&), std::size_t min_decided, bool with_machines) {
+// decide::game_and_machines, each decided spec's strategy or counterstrategy must pass the
+// verifier; decide::on_the_fly takes the rows whose specs are safety specs (all the generated
+// ones) and solves them with solve_on_the_fly.
+void check_corpus(bool (*filter)(const std::string&), std::size_t min_decided, decide how) {
+    const bool with_machines = how == decide::game_and_machines;
     const fs::path root = fs::path(GR1X_SHARED_DIR) / "corpus" / "slugs";
     if (!fs::exists(root / "EXPECTED.md")) {
         WARN("skipped: " << root << " is not available");
@@ -83,6 +89,17 @@ void check_corpus(bool (*filter)(const std::string&), std::size_t min_decided, b
                 compile_options limits;
                 limits.max_states = max_states;
                 limits.max_memory_bytes = max_memory;
+                if (how == decide::on_the_fly) {
+                    for (const auto& [mode, expected] : {std::pair{init_mode::ae, row.ae}, std::pair{init_mode::all, row.all}}) {
+                        if (!known(expected)) continue;
+                        INFO("init " << init_mode_name(mode) << ", on the fly");
+                        const std::optional<on_the_fly_result> r = solve_on_the_fly(*parsed.spec, {.init = mode, .compile = limits});
+                        REQUIRE(r.has_value());
+                        CHECK(r->realizable == (expected == "yes"));
+                        ++decided;
+                    }
+                    continue;
+                }
                 const game g = compile(*parsed.spec, limits);
                 for (const auto& [mode, expected] : {std::pair{init_mode::ae, row.ae}, std::pair{init_mode::all, row.all}}) {
                     if (!known(expected)) continue;
@@ -111,9 +128,13 @@ bool generated(const std::string& file) { return file.rfind("generated/", 0) == 
 }  // namespace
 
 TEST_CASE("slugs corpus: hand-written examples get slugs' verdicts and verified machines", "[corpus]") {
-    check_corpus(hand_written, 50, true);
+    check_corpus(hand_written, 50, decide::game_and_machines);
 }
 
 TEST_CASE("slugs corpus: generated benchmark families get slugs' verdicts", "[corpus][generated]") {
-    check_corpus(generated, 20, false);
+    check_corpus(generated, 20, decide::game);
+}
+
+TEST_CASE("slugs corpus: generated safety families get slugs' verdicts on the fly", "[corpus][generated][on_the_fly]") {
+    check_corpus(generated, 30, decide::on_the_fly);
 }

@@ -28,22 +28,6 @@
 namespace gr1x::test {
 namespace {
 
-// Seeds 1..6000 by default; GR1X_RANDOM_FIRST_SEED / GR1X_RANDOM_SEEDS run another range
-// (e.g. a long hunt: GR1X_RANDOM_SEEDS=1000000).
-std::uint64_t seed_setting(const char* name, std::uint64_t fallback) {
-    const char* text = std::getenv(name);
-    if (text == nullptr || *text == '\0') return fallback;
-    return std::strtoull(text, nullptr, 10);
-}
-
-std::string describe(const random_spec& r) {
-    std::ostringstream s;
-    s << "seed " << r.seed << " (" << format_name(r.format) << "; reproduce with make_random_spec(" << r.seed
-      << "))\n----- spec text -----\n"
-      << r.text << "----- end of spec -----";
-    return s.str();
-}
-
 // A valuation as `(name=value, ...)`, in declaration order.
 std::string show(const spec& sp, const std::vector<std::int64_t>& values) {
     std::string s = "(";

@@ -11,10 +11,62 @@ namespace {
 
 struct check_options : common_options {
     bool no_early_stop = false;
+    bool on_the_fly = false;
 };
+
+// The fields every check --json starts with.
+nlohmann::ordered_json verdict_json(bool realizable, init_mode mode, const loaded_spec& loaded) {
+    nlohmann::ordered_json j;
+    j["realizable"] = realizable;
+    j["init"] = init_mode_name(mode);
+    j["format"] = format_name(loaded.format);
+    j["inputs"] = loaded.spec.names_of(player::env);
+    j["outputs"] = loaded.spec.names_of(player::sys);
+    return j;
+}
+
+int report_on_the_fly(const check_options& o, const loaded_spec& loaded, init_mode mode, const on_the_fly_result& r,
+                      double seconds) {
+    std::string text;
+    if (o.json) {
+        nlohmann::ordered_json j = verdict_json(r.realizable, mode, loaded);
+        j["solver"] = "on-the-fly";
+        j["states"] = r.states;
+        j["expanded_states"] = r.expanded_states;
+        j["env_nodes"] = r.choices;
+        j["edges"] = r.edges;
+        j["initial_states"] = r.initial_states;
+        j["winning_initial_states"] = nullptr;  // only those the verdict needed were decided
+        j["complete"] = false;
+        j["env_goals"] = r.env_goals;
+        j["sys_goals"] = r.sys_goals;
+        j["edge_visits"] = r.reply_visits;
+        // Exploring and solving are one; the whole of it counts as the solve.
+        j["seconds"] = {{"parse", loaded.parse_seconds}, {"compile", 0.0}, {"solve", seconds}};
+        j["peak_rss_kib"] = peak_rss_kib();
+        text = j.dump() + "\n";
+    } else {
+        text = r.realizable ? "REALIZABLE\n" : "UNREALIZABLE\n";
+        if (!o.quiet) {
+            text += fmt::format("init {}: {} initial states (on the fly: winning ones not counted)\n", init_mode_name(mode),
+                                r.initial_states);
+            text += fmt::format("explored: {} states discovered, {} expanded, {} env nodes, {} edges\n", r.states,
+                                r.expanded_states, r.choices, r.edges);
+            text += fmt::format("seconds: parse {:.3f}, exploring and solving {:.3f}\n", loaded.parse_seconds, seconds);
+        }
+    }
+    write_output(o, text);
+    return r.realizable ? exit_realizable : exit_unrealizable;
+}
 
 int run_check(const check_options& o) {
     const loaded_spec loaded = load_spec(o);
+    if (o.on_the_fly) {
+        double seconds = 0;
+        if (const std::optional<on_the_fly_result> r = explore_safety_spec(loaded, o, o.init_mode(loaded.format), seconds))
+            return report_on_the_fly(o, loaded, o.init_mode(loaded.format), *r, seconds);
+        if (!o.quiet) fmt::print(stderr, "gr1x: --on-the-fly: the system has a liveness line other than true; building the whole game\n");
+    }
     double compile_seconds = 0;
     const game g = build_game(loaded, o, compile_seconds);
     const init_mode mode = o.init_mode(loaded.format);
@@ -24,12 +76,7 @@ int run_check(const check_options& o) {
 
     std::string text;
     if (o.json) {
-        nlohmann::ordered_json j;
-        j["realizable"] = r.realizable;
-        j["init"] = init_mode_name(mode);
-        j["format"] = format_name(loaded.format);
-        j["inputs"] = loaded.spec.names_of(player::env);
-        j["outputs"] = loaded.spec.names_of(player::sys);
+        nlohmann::ordered_json j = verdict_json(r.realizable, mode, loaded);
         nlohmann::ordered_json dropped = nlohmann::ordered_json::array();
         for (std::size_t v = 0; v < g.layout().variables.size(); ++v)
             if (!g.layout().stored[v]) dropped.push_back(g.layout().variables[v].name);
@@ -74,6 +121,9 @@ void add_check_command(CLI::App& app, std::function<int()>& run) {
     o->add_to(*cmd, true);
     cmd->add_flag("--no-early-stop", o->no_early_stop,
                   "finish the fixpoint even after an initial state is lost (exact winning-state counts)");
+    cmd->add_flag("--on-the-fly", o->on_the_fly,
+                  "for a spec whose system liveness lines are all true (or absent): expand only the states the verdict "
+                  "needs, on one thread (JSON: solver \"on-the-fly\", states = discovered); other specs build the whole game");
     cmd->callback([o, &run] { run = [o] { return run_check(*o); }; });
 }
 

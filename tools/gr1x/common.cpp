@@ -96,22 +96,35 @@ std::string build_progress_text(const compile_progress& p) {
     return fmt::format("{} states ({} expanded), {} edges", p.states, p.expanded, p.edges);
 }
 
-game build_game(const loaded_spec& s, const common_options& o, double& seconds) {
-    const auto start = std::chrono::steady_clock::now();
-    progress_line line(!o.quiet);
-    const compile_options options{
+namespace {
+
+compile_options compile_options_of(const common_options& o, progress_line& line, std::string doing) {
+    return {
         .max_states = o.max_states,
         .max_memory_bytes = o.max_memory_mib << 20,
         .threads = o.threads,
         .drop_unread_variables = !o.all_variables,
-        .progress =
-            [&](const compile_progress& p) {
-                line.show("building the game: " + build_progress_text(p));
-            },
+        .progress = [&line, doing](const compile_progress& p) { line.show(doing + build_progress_text(p)); },
     };
-    game g = compile(s.spec, options);
+}
+
+}  // namespace
+
+game build_game(const loaded_spec& s, const common_options& o, double& seconds) {
+    const auto start = std::chrono::steady_clock::now();
+    progress_line line(!o.quiet);
+    game g = compile(s.spec, compile_options_of(o, line, "building the game: "));
     seconds = seconds_since(start);
     return g;
+}
+
+std::optional<on_the_fly_result> explore_safety_spec(const loaded_spec& s, const common_options& o, init_mode mode,
+                                                     double& seconds) {
+    const auto start = std::chrono::steady_clock::now();
+    progress_line line(!o.quiet);
+    std::optional<on_the_fly_result> r = solve_on_the_fly(s.spec, {.init = mode, .compile = compile_options_of(o, line, "exploring: ")});
+    seconds = seconds_since(start);
+    return r;
 }
 
 solve_result solve_game(const game& g, const common_options& o, solve_options options, double& seconds) {

@@ -1,0 +1,67 @@
+#include "compile/successors.hpp"
+
+#include <gr1x/error.hpp>
+
+#include <string>
+
+namespace gr1x::detail {
+
+successors::successors(const spec& s, const compile_options& options)
+    : c_(s, options.drop_unread_variables),
+      max_states_(options.max_states),
+      table_(c_.layout.words),
+      expander_(c_, 0, options.reuse_replies),
+      packed_(c_.layout.words) {
+    add_initial_states(c_, initial_, [this](std::span<const std::uint64_t> state) { return insert(state, hash_state(state)); });
+}
+
+node_id successors::insert(std::span<const std::uint64_t> state, std::uint64_t hash) {
+    const node_id id = table_.insert(state, hash);
+    if (max_states_ != 0 && table_.size() > max_states_)
+        throw limit_error("state limit reached: more than " + std::to_string(max_states_) + " states discovered (--max-states)");
+    return id;
+}
+
+successors::range successors::expand(node_id s) {
+    const std::uint32_t w = c_.layout.words;
+    const std::vector<std::uint64_t> state = table_.copy_states(s, s + 1);
+    packed_.assign(state.begin(), state.end());
+    batch_.clear();
+    batch_.state_count = 1;
+    batch_.packed = packed_;
+    expander_.expand(batch_);
+    const range out{static_cast<std::uint32_t>(replies_.size()),
+                           static_cast<std::uint32_t>(replies_.size() + batch_.choice_counts[0])};
+    std::size_t listing = 0, reply = 0;
+    for (const std::uint32_t tmpl : batch_.choice_templates) {
+        // A copy of a template has the replies of the choice that made it, which is stored:
+        // the expander's batches of one state come in the order it made them.
+        if (copies_template(tmpl)) {
+            replies_.push_back(replies_[template_choices_[tmpl / 2]]);
+            continue;
+        }
+        const std::uint32_t begin = static_cast<std::uint32_t>(targets_.size());
+        const std::uint32_t count = batch_.reply_counts[listing++];
+        if (std::uint64_t{begin} + count >= ~std::uint32_t{0})
+            throw limit_error("edge limit reached: more than 2^32 replies stored; " + std::to_string(table_.size()) +
+                              " states discovered");
+        for (std::uint32_t r = 0; r < count; ++r, ++reply) {
+            // Hide the table's cache misses: start loading a few replies ahead.
+            if (reply + prefetch_distance < batch_.target_hashes.size()) table_.prefetch(batch_.target_hashes[reply + prefetch_distance]);
+            targets_.push_back(insert(std::span(batch_.targets.data() + reply * w, w), batch_.target_hashes[reply]));
+        }
+        if (tmpl != no_template) {
+            if (template_choices_.size() <= tmpl / 2) template_choices_.resize(tmpl / 2 + 1);
+            template_choices_[tmpl / 2] = static_cast<std::uint32_t>(replies_.size());
+        }
+        replies_.push_back({begin, static_cast<std::uint32_t>(targets_.size())});
+    }
+    return out;
+}
+
+std::uint64_t successors::memory_bytes() const {
+    return table_.memory_bytes() + sizeof(node_id) * targets_.capacity() + sizeof(range) * replies_.capacity() +
+           batch_.memory_bytes();
+}
+
+}  // namespace gr1x::detail

@@ -1,0 +1,65 @@
+#pragma once
+// The game's states and their successors, built on demand one state at a time, for solvers
+// that explore only the part of the game they need (solve/on_the_fly.cpp). The states and the
+// replies of each choice are those compile() builds; the states are numbered in the order they
+// are discovered, which here depends on the order they are expanded in.
+
+#include "compile/compiled_spec.hpp"
+#include "compile/expander.hpp"
+#include "compile/state_table.hpp"
+
+#include <gr1x/compile.hpp>
+#include <gr1x/game.hpp>
+#include <gr1x/spec.hpp>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace gr1x::detail {
+
+class successors {
+public:
+    /// Uses drop_unread_variables, reuse_replies and max_states of `options`.
+    successors(const spec& s, const compile_options& options);
+
+    const compiled_spec& compiled() const { return c_; }
+    /// The initial states, grouped for the `ae` semantics.
+    const initial_states& initial() const { return initial_; }
+    /// States discovered so far: the initial ones and every reply target of the expanded ones.
+    std::uint32_t discovered() const { return table_.size(); }
+
+    struct range {
+        std::uint32_t first, last;  ///< [first, last)
+    };
+    /// The ids of the choices of state s, one per legal move of the environment; expand each
+    /// state once. Throws limit_error when more than max_states states are discovered.
+    range expand(node_id s);
+    /// The reply targets of a choice (discovered, not necessarily expanded).
+    std::span<const node_id> replies(std::uint32_t choice) const {
+        return std::span<const node_id>(targets_).subspan(replies_[choice].first, replies_[choice].last - replies_[choice].first);
+    }
+
+    std::uint64_t choices() const { return replies_.size(); }
+    /// Reply edges stored: a choice that copies another's replies shares them.
+    std::uint64_t stored_replies() const { return targets_.size(); }
+    std::uint64_t memory_bytes() const;
+
+private:
+    static constexpr std::size_t prefetch_distance = 8;  // as the game builder's merge
+
+    node_id insert(std::span<const std::uint64_t> state, std::uint64_t hash);
+
+    compiled_spec c_;
+    std::uint64_t max_states_;
+    state_table table_;
+    initial_states initial_;
+    expander expander_;
+    expansion batch_;
+    std::vector<std::uint64_t> packed_;  // the state being expanded: the table moves as it grows
+    std::vector<node_id> targets_;
+    std::vector<range> replies_;                   // per choice: its range of targets_
+    std::vector<std::uint32_t> template_choices_;  // per reply template of the expander: the choice that made it
+};
+
+}  // namespace gr1x::detail

@@ -1,0 +1,210 @@
+#include "compile/successors.hpp"
+#include "core/memory_limit.hpp"
+
+#include <gr1x/error.hpp>
+#include <gr1x/on_the_fly.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace gr1x {
+namespace {
+
+using detail::successors;
+
+bool only_true_guarantees(const detail::compiled_spec& c) {
+    return std::all_of(c.goals[1].begin(), c.goals[1].end(), [](const detail::goal_program& g) {
+        return g.kind == detail::goal_program::reads::nothing && g.code.is_constant(true);
+    });
+}
+
+// The local fixpoint (see on_the_fly.hpp). The initial condition is one more node, the root,
+// with the shape of a state: its "choices" are the groups of initial states (`ae`: every group
+// needs one winning state) or each initial state alone (`all`). Choices are numbered with the
+// root's first, then the expanded states' choices in the order successors hands them out.
+class local_safety {
+public:
+    local_safety(successors& succ, const on_the_fly_options& o)
+        : succ_(succ), options_(o), memory_limit_(detail::memory_limit(o.compile.max_memory_bytes)) {
+        const initial_states& init = succ.initial();
+        if (o.init == init_mode::ae) {
+            for (std::size_t k = 0; k < init.groups(); ++k) root_choices_.push_back(init.group(k));
+        } else {
+            for (std::size_t k = 0; k < init.states.size(); ++k) root_choices_.push_back(std::span(init.states).subspan(k, 1));
+        }
+        owner_.assign(root_choices_.size(), root);
+        witness_.assign(root_choices_.size(), 0);
+    }
+
+    bool run() {
+        grow_to(succ_.discovered());
+        for (std::uint32_t k = 0; k < root_choices_.size() && !root_lost_; ++k) rely(k);
+        while (!root_lost_) {
+            propagate_losses();
+            if (root_lost_ || pending_.empty()) break;
+            const node_id s = pending_.back();
+            pending_.pop_back();
+            if (!relied_on(s)) {
+                status_[s] = discovered;  // a choice may come back to it
+                continue;
+            }
+            expand(s);
+        }
+        report_progress(true);
+        return !root_lost_;
+    }
+
+    std::uint64_t expanded() const { return expanded_; }
+    std::uint64_t reply_visits() const { return reply_visits_; }
+
+private:
+    // discovered: assumed winning, not expanded, relied on by no choice; pending: relied on,
+    // waiting in pending_; expanded: winning as far as is known; lost: shown to lose.
+    enum status_code : std::uint8_t { discovered, pending, expanded_state, lost };
+    static constexpr node_id root = ~node_id{0};
+    static constexpr std::uint32_t none = ~std::uint32_t{0};
+
+    struct dependent {
+        std::uint32_t choice;
+        std::uint32_t next;  // the next dependent of the same state, or none
+    };
+
+    std::span<const node_id> replies_of(std::uint32_t k) const {
+        return k < root_choices_.size() ? root_choices_[k] : succ_.replies(k - static_cast<std::uint32_t>(root_choices_.size()));
+    }
+    bool owner_lost(std::uint32_t k) const { return owner_[k] == root ? root_lost_ : status_[owner_[k]] == lost; }
+
+    void grow_to(std::uint32_t states) {
+        if (status_.size() >= states) return;
+        status_.resize(states, discovered);
+        first_dependent_.resize(states, none);
+    }
+
+    void expand(node_id s) {
+        const successors::range r = succ_.expand(s);
+        ++expanded_;
+        status_[s] = expanded_state;
+        grow_to(succ_.discovered());
+        owner_.resize(root_choices_.size() + r.last, s);
+        witness_.resize(owner_.size(), 0);
+        for (std::uint32_t c = r.first; c < r.last && status_[s] != lost; ++c) rely(static_cast<std::uint32_t>(root_choices_.size()) + c);
+        if (expanded_ % 1024 == 0) {
+            check_memory();
+            report_progress(false);
+        }
+    }
+
+    // Lets choice k rely on a reply not known to lose, preferring one into an expanded state,
+    // then one already pending (either adds no work); its owner loses when there is none.
+    void rely(std::uint32_t k) {
+        const std::span<const node_id> replies = replies_of(k);
+        std::uint32_t best = none;
+        for (std::uint32_t i = 0; i < replies.size(); ++i) {
+            ++reply_visits_;
+            const status_code st = static_cast<status_code>(status_[replies[i]]);
+            if (st == lost) continue;
+            if (best == none || st > status_[replies[best]]) best = i;
+            if (st == expanded_state) break;
+        }
+        if (best == none) {
+            lose(owner_[k]);
+            return;
+        }
+        witness_[k] = best;
+        const node_id t = replies[best];
+        dependents_.push_back({k, first_dependent_[t]});
+        first_dependent_[t] = static_cast<std::uint32_t>(dependents_.size() - 1);
+        if (status_[t] == discovered) {
+            status_[t] = pending;
+            pending_.push_back(t);
+        }
+    }
+
+    void lose(node_id s) {
+        if (s == root) {
+            root_lost_ = true;
+            return;
+        }
+        status_[s] = lost;
+        losses_.push_back(s);
+    }
+
+    // Each choice that relied on a state that lost relies on another reply.
+    void propagate_losses() {
+        while (!losses_.empty() && !root_lost_) {
+            const node_id t = losses_.back();
+            losses_.pop_back();
+            for (std::uint32_t d = first_dependent_[t]; d != none && !root_lost_; d = dependents_[d].next) {
+                const std::uint32_t k = dependents_[d].choice;
+                // Entries of choices that have moved on since stay behind in the lists.
+                if (!owner_lost(k) && replies_of(k)[witness_[k]] == t) rely(k);
+            }
+        }
+    }
+
+    bool relied_on(node_id t) const {
+        for (std::uint32_t d = first_dependent_[t]; d != none; d = dependents_[d].next) {
+            const std::uint32_t k = dependents_[d].choice;
+            if (!owner_lost(k) && replies_of(k)[witness_[k]] == t) return true;
+        }
+        return false;
+    }
+
+    std::uint64_t memory_bytes() const {
+        return succ_.memory_bytes() + status_.capacity() + 4 * first_dependent_.capacity() + 8 * dependents_.capacity() +
+               8 * owner_.capacity() + 4 * pending_.capacity();
+    }
+
+    void check_memory() const {
+        if (memory_bytes() > memory_limit_)
+            throw limit_error("memory limit reached: exploring needs more than " + std::to_string(memory_limit_ >> 20) +
+                              " MiB; " + std::to_string(succ_.discovered()) + " states discovered, " +
+                              std::to_string(expanded_) + " expanded");
+    }
+
+    void report_progress(bool force) {
+        if (!options_.compile.progress) return;
+        const auto now = std::chrono::steady_clock::now();
+        if (!force && now - last_progress_ < std::chrono::milliseconds(250)) return;
+        last_progress_ = now;
+        options_.compile.progress({succ_.discovered(), expanded_, succ_.choices() + succ_.stored_replies()});
+    }
+
+    successors& succ_;
+    const on_the_fly_options& options_;
+    std::uint64_t memory_limit_;
+    std::vector<std::span<const node_id>> root_choices_;
+    bool root_lost_ = false;
+    std::vector<std::uint8_t> status_;              // per state, a status_code
+    std::vector<std::uint32_t> first_dependent_;    // per state: into dependents_, or none
+    std::vector<dependent> dependents_;             // the choices that relied on a state, newest first
+    std::vector<node_id> owner_;                    // per choice: its state, or root
+    std::vector<std::uint32_t> witness_;            // per choice: the index of the reply it relies on
+    std::vector<node_id> pending_;                  // states to expand, the newest first (depth first)
+    std::vector<node_id> losses_;                   // states shown to lose, not yet propagated
+    std::uint64_t expanded_ = 0, reply_visits_ = 0;
+    std::chrono::steady_clock::time_point last_progress_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+std::optional<on_the_fly_result> solve_on_the_fly(const spec& s, const on_the_fly_options& options) {
+    successors succ(s, options.compile);
+    if (!only_true_guarantees(succ.compiled())) return std::nullopt;
+    local_safety solver(succ, options);
+    on_the_fly_result r;
+    r.realizable = solver.run();
+    r.states = succ.discovered();
+    r.expanded_states = solver.expanded();
+    r.choices = succ.choices();
+    r.edges = succ.choices() + succ.stored_replies();
+    r.initial_states = succ.initial().states.size();
+    r.env_goals = succ.compiled().goals[0].size();
+    r.sys_goals = succ.compiled().goals[1].size();
+    r.reply_visits = solver.reply_visits();
+    return r;
+}
+
+}  // namespace gr1x

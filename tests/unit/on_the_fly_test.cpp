@@ -1,0 +1,108 @@
+// solve_on_the_fly: the local safety fixpoint against the reference solver and the whole game.
+
+#include "support/parse_helpers.hpp"
+#include "support/random_spec.hpp"
+#include "support/reference_solver.hpp"
+
+#include <gr1x/compile.hpp>
+#include <gr1x/error.hpp>
+#include <gr1x/on_the_fly.hpp>
+#include <gr1x/parse.hpp>
+#include <gr1x/solve.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <string>
+
+namespace gr1x::test {
+namespace {
+
+spec parsed(const std::string& text) { return parse_ok(text, input_format::structuredslugs); }
+
+}  // namespace
+
+TEST_CASE("on the fly: only specs whose system liveness is true", "[on_the_fly]") {
+    const spec live = parsed("[INPUT]\na\n[OUTPUT]\nb\n[SYS_LIVENESS]\nb\n");
+    CHECK_FALSE(solve_on_the_fly(live).has_value());
+    // An assumption does not matter once every guarantee is true.
+    const spec assumed = parsed("[INPUT]\na\n[OUTPUT]\nb\n[ENV_LIVENESS]\na\n[SYS_LIVENESS]\n1\n");
+    const auto r = solve_on_the_fly(assumed);
+    REQUIRE(r.has_value());
+    CHECK(r->realizable);
+    CHECK(r->sys_goals == 1);
+    CHECK(r->env_goals == 1);
+}
+
+TEST_CASE("on the fly: a deadlock the environment can force, and one it cannot", "[on_the_fly]") {
+    // The system must answer a with b' = a'; it may not set b twice in a row.
+    const std::string base = "[INPUT]\na\n[OUTPUT]\nb\n[SYS_INIT]\n!b\n[SYS_TRANS]\nb' <-> a'\n!(b & b')\n";
+    const auto lost = solve_on_the_fly(parsed(base));
+    REQUIRE(lost.has_value());
+    CHECK_FALSE(lost->realizable);
+    const auto kept = solve_on_the_fly(parsed(base + "[ENV_TRANS]\na -> !a'\n"));
+    REQUIRE(kept.has_value());
+    CHECK(kept->realizable);
+    CHECK(kept->expanded_states <= kept->states);
+}
+
+TEST_CASE("on the fly: a realizable spec needs only a strategy's states", "[on_the_fly]") {
+    // x may stay at 0 forever; every other value is reachable but never needed.
+    const spec s = parsed("[OUTPUT]\nx:0...200\n[SYS_INIT]\nx = 0\n[SYS_TRANS]\nx' <= x + 1\n");
+    const auto r = solve_on_the_fly(s);
+    REQUIRE(r.has_value());
+    CHECK(r->realizable);
+    CHECK(r->expanded_states == 1);
+    CHECK(compile(s).num_states() == 201);
+}
+
+TEST_CASE("on the fly: the state limit", "[on_the_fly]") {
+    // Staying is forbidden, so the system must walk the whole ring of 100 values.
+    const spec s = parsed("[OUTPUT]\nx:0...99\n[SYS_INIT]\nx = 0\n[SYS_TRANS]\nx < 99 -> x' = x + 1\nx = 99 -> x' = 0\n");
+    CHECK(solve_on_the_fly(s)->realizable);
+    CHECK(solve_on_the_fly(s)->expanded_states == 100);
+    CHECK_THROWS_AS(solve_on_the_fly(s, {.compile = {.max_states = 50}}), limit_error);
+}
+
+// The random specs of the differential test with their system liveness lines left out, so
+// that each is a safety spec: both initial modes, with and without the dropped variables and
+// the copied replies, against the reference solver; and never more states than the game has.
+TEST_CASE("random safety specs: on the fly agrees with the reference solver", "[random][on_the_fly]") {
+    const std::uint64_t first_seed = seed_setting("GR1X_RANDOM_FIRST_SEED", 1);
+    const std::uint64_t seed_count = seed_setting("GR1X_RANDOM_SEEDS", 6000);
+    std::uint64_t realizable = 0, fewer_states = 0, failed = 0;
+    for (std::uint64_t seed = first_seed; seed < first_seed + seed_count; ++seed) {
+        const random_spec r = make_random_spec(seed);
+        INFO(describe(r) << "\n(with its SYS_LIVENESS lines left out)");
+        parse_result p = parse_string(r.text, r.format, "random." + std::string(format_name(r.format)));
+        REQUIRE(p.spec);
+        spec s = std::move(*p.spec);
+        s[section::sys_liveness].clear();
+        const reference_solver ref(s);
+        const bool drop = seed % 2 == 0, reuse = seed % 3 != 0;
+        const game g = compile(s, {.drop_unread_variables = drop});
+        for (init_mode mode : {init_mode::ae, init_mode::all}) {
+            const bool want = mode == init_mode::ae ? ref.realizable_ae() : ref.realizable_all();
+            const auto got = solve_on_the_fly(s, {.init = mode, .compile = {.drop_unread_variables = drop, .reuse_replies = reuse}});
+            const bool agrees = got.has_value() && got->realizable == want && got->states <= g.num_states();
+            if (!agrees) {
+                ++failed;
+                if (failed <= 5)
+                    FAIL_CHECK("init " << init_mode_name(mode) << ": reference " << want << ", on the fly "
+                                       << (got ? std::to_string(got->realizable) + " with " + std::to_string(got->states) +
+                                                     " states (the game has " + std::to_string(g.num_states()) + ")"
+                                               : std::string("not applied")));
+                continue;
+            }
+            realizable += got->realizable;
+            fewer_states += got->states < g.num_states();
+        }
+    }
+    CHECK(failed == 0);
+    // Both verdicts are common, and the exploration often stops short of the whole game.
+    if (seed_count < 1000) return;
+    CHECK(realizable * 5 >= seed_count);
+    CHECK(realizable * 5 <= 9 * seed_count);
+    CHECK(fewer_states * 10 >= seed_count);
+}
+
+}  // namespace gr1x::test
