@@ -22,6 +22,7 @@
 #include <gr1x/compile.hpp>
 #include <gr1x/solve.hpp>
 #include <gr1x/spec.hpp>
+#include <gr1x/strategy.hpp>
 
 #include <cstdint>
 #include <optional>
@@ -34,6 +35,9 @@ struct on_the_fly_options {
     /// reuse_replies and progress apply as in compile(); the exploration runs on the calling
     /// thread, so `threads` is not read.
     compile_options compile;
+    /// Also give the system's strategy when the spec is realizable. The states are then stored
+    /// whole (compile.drop_unread_variables is not applied), so that its nodes hold every value.
+    bool want_strategy = false;
 };
 
 struct on_the_fly_result {
@@ -45,6 +49,11 @@ struct on_the_fly_result {
     std::uint64_t initial_states = 0;
     std::uint64_t env_goals = 0, sys_goals = 0;  ///< as compile() would give the game
     std::uint64_t reply_visits = 0;              ///< replies inspected while choosing what to rely on
+    /// With options.strategy and a realizable spec: one node per state the solution relies on
+    /// (from the initial states the mode asks for, one per allowed input under `ae`), each
+    /// answering every legal move with the reply its move relied on at the end (goal and rank
+    /// 0). Memoryless, and not reduced.
+    gr1x::strategy machine;
 };
 
 /// The verdict of `s` under `options.init`, or nullopt when some liveness line of the system

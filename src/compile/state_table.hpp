@@ -67,6 +67,9 @@ public:
         }
     }
 
+    /// State `id`, words_ words; valid until the next insert.
+    std::span<const std::uint64_t> state(std::uint32_t id) const { return {states_.data() + std::size_t{id} * words_, words_}; }
+
     /// A copy of the states [begin, end), words_ words each.
     std::vector<std::uint64_t> copy_states(std::uint32_t begin, std::uint32_t end) const {
         return {states_.begin() + std::size_t{begin} * words_, states_.begin() + std::size_t{end} * words_};

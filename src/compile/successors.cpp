@@ -24,7 +24,7 @@ node_id successors::insert(std::span<const std::uint64_t> state, std::uint64_t h
 
 successors::range successors::expand(node_id s) {
     const std::uint32_t w = c_.layout.words;
-    const std::vector<std::uint64_t> state = table_.copy_states(s, s + 1);
+    const std::span<const std::uint64_t> state = table_.state(s);
     packed_.assign(state.begin(), state.end());
     batch_.clear();
     batch_.state_count = 1;

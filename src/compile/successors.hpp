@@ -28,6 +28,8 @@ public:
     const initial_states& initial() const { return initial_; }
     /// States discovered so far: the initial ones and every reply target of the expanded ones.
     std::uint32_t discovered() const { return table_.size(); }
+    /// State s, packed as in compiled().layout; valid until the next expand().
+    std::span<const std::uint64_t> state(node_id s) const { return table_.state(s); }
 
     struct range {
         std::uint32_t first, last;  ///< [first, last)

@@ -56,6 +56,38 @@ public:
         return !root_lost_;
     }
 
+    // The strategy of a realizable run: the states relied on, from the root, each answering a
+    // move with the reply it relied on.
+    strategy machine(const spec& sp) const {
+        const state_layout& layout = succ_.compiled().layout;
+        strategy m;
+        m.variables = sp.variables;
+        m.init = options_.init;
+        std::vector<std::uint32_t> node_of(status_.size(), none);
+        std::vector<node_id> state_of;
+        auto node = [&](std::uint32_t k) {
+            const node_id t = replies_of(k)[witness_[k]];
+            if (node_of[t] == none) {
+                node_of[t] = static_cast<std::uint32_t>(state_of.size());
+                state_of.push_back(t);
+            }
+            return node_of[t];
+        };
+        std::vector<std::uint32_t> initial;
+        for (std::uint32_t k = 0; k < root_choices_.size(); ++k) initial.push_back(node(k));
+        for (std::size_t n = 0; n < state_of.size(); ++n) {
+            strategy::node out;
+            const std::span<const std::uint64_t> packed = succ_.state(state_of[n]);
+            for (std::uint32_t v = 0; v < layout.variables.size(); ++v) out.values.push_back(layout.value(packed, v));
+            const successors::range r = choices_of_[state_of[n]];
+            for (std::uint32_t c = r.first; c < r.last; ++c) out.successors.push_back(node(static_cast<std::uint32_t>(root_choices_.size()) + c));
+            m.nodes.push_back(std::move(out));
+        }
+        for (std::uint32_t n : initial) m.nodes[n].initial = true;
+        m.nodes_before_reduction = m.nodes.size();
+        return m;
+    }
+
     std::uint64_t expanded() const { return expanded_; }
     std::uint64_t reply_visits() const { return reply_visits_; }
 
@@ -80,11 +112,13 @@ private:
         if (status_.size() >= states) return;
         status_.resize(states, discovered);
         first_dependent_.resize(states, none);
+        if (options_.want_strategy) choices_of_.resize(states);
     }
 
     void expand(node_id s) {
         const successors::range r = succ_.expand(s);
         ++expanded_;
+        if (options_.want_strategy) choices_of_[s] = r;
         status_[s] = expanded_state;
         grow_to(succ_.discovered());
         owner_.resize(root_choices_.size() + r.last, s);
@@ -154,7 +188,7 @@ private:
 
     std::uint64_t memory_bytes() const {
         return succ_.memory_bytes() + status_.capacity() + 4 * first_dependent_.capacity() + 8 * dependents_.capacity() +
-               8 * owner_.capacity() + 4 * pending_.capacity();
+               8 * owner_.capacity() + 4 * pending_.capacity() + sizeof(successors::range) * choices_of_.capacity();
     }
 
     void check_memory() const {
@@ -180,6 +214,7 @@ private:
     std::vector<std::uint8_t> status_;              // per state, a status_code
     std::vector<std::uint32_t> first_dependent_;    // per state: into dependents_, or none
     std::vector<dependent> dependents_;             // the choices that relied on a state, newest first
+    std::vector<successors::range> choices_of_;     // per state, with want_strategy: its choices once expanded
     std::vector<node_id> owner_;                    // per choice: its state, or root
     std::vector<std::uint32_t> witness_;            // per choice: the index of the reply it relies on
     std::vector<node_id> pending_;                  // states to expand, the newest first (depth first)
@@ -191,7 +226,9 @@ private:
 }  // namespace
 
 std::optional<on_the_fly_result> solve_on_the_fly(const spec& s, const on_the_fly_options& options) {
-    successors succ(s, options.compile);
+    compile_options compile = options.compile;
+    if (options.want_strategy) compile.drop_unread_variables = false;
+    successors succ(s, compile);
     if (!only_true_guarantees(succ.compiled())) return std::nullopt;
     local_safety solver(succ, options);
     on_the_fly_result r;
@@ -204,6 +241,7 @@ std::optional<on_the_fly_result> solve_on_the_fly(const spec& s, const on_the_fl
     r.env_goals = succ.compiled().goals[0].size();
     r.sys_goals = succ.compiled().goals[1].size();
     r.reply_visits = solver.reply_visits();
+    if (options.want_strategy && r.realizable) r.machine = solver.machine(s);
     return r;
 }
 

@@ -58,7 +58,7 @@ TEST_CASE("check --json prints the contract's fields", "[cli]") {
     CHECK(full.at("winning_initial_states") == 0);
 }
 
-TEST_CASE("check --on-the-fly explores safety specs and builds the whole game for the others", "[cli][on_the_fly]") {
+TEST_CASE("check and synth --on-the-fly explore safety specs and build the whole game for the others", "[cli][on_the_fly]") {
     // The system must step around a ring of 100 values: every state is needed.
     const std::string ring = write_temp("ring.structuredslugs",
                                         "[OUTPUT]\nx:0...99\n[SYS_INIT]\nx = 0\n[SYS_TRANS]\nx < 99 -> x' = x + 1\nx = 99 -> x' = 0\n");
@@ -76,8 +76,16 @@ TEST_CASE("check --on-the-fly explores safety specs and builds the whole game fo
     CHECK(first_line(text.out) == "REALIZABLE");
     CHECK(text.out.find("explored: 100 states discovered, 100 expanded") != std::string::npos);
     CHECK(run_process(gr1x_cli + " check --on-the-fly --max-states 50 " + ring).exit_code == 3);
+    const std::string machine = write_temp("ring.json", "");
+    auto synth = run_process(gr1x_cli + " synth --on-the-fly " + ring + " -o " + machine);
+    CHECK(synth.exit_code == 10);
+    CHECK(synth.err.find("strategy with 100 nodes") != std::string::npos);
+    CHECK(first_line(run_process(gr1x_cli + " verify " + ring + " " + machine).out) == "CORRECT strategy");
     const std::string forced = write_temp("forced.structuredslugs", "[INPUT]\na\n[OUTPUT]\nb\n[SYS_INIT]\n!b\n[SYS_TRANS]\nb' <-> a'\n!(b & b')\n");
     CHECK(run_process(gr1x_cli + " check --on-the-fly " + forced).exit_code == 20);
+    auto none = run_process(gr1x_cli + " synth --on-the-fly " + forced);
+    CHECK(none.exit_code == 20);
+    CHECK(none.out.empty());
     // A real guarantee: the whole game decides, and says so.
     auto live = run_process(gr1x_cli + " check --on-the-fly --json " + write_temp("u.structuredslugs", unrealizable));
     CHECK(live.exit_code == 20);

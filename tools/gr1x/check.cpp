@@ -63,9 +63,9 @@ int run_check(const check_options& o) {
     const loaded_spec loaded = load_spec(o);
     if (o.on_the_fly) {
         double seconds = 0;
-        if (const std::optional<on_the_fly_result> r = explore_safety_spec(loaded, o, o.init_mode(loaded.format), seconds))
+        if (const std::optional<on_the_fly_result> r = explore_safety_spec(loaded, o, o.init_mode(loaded.format), false, seconds))
             return report_on_the_fly(o, loaded, o.init_mode(loaded.format), *r, seconds);
-        if (!o.quiet) fmt::print(stderr, "gr1x: --on-the-fly: the system has a liveness line other than true; building the whole game\n");
+        say_whole_game_needed(o);
     }
     double compile_seconds = 0;
     const game g = build_game(loaded, o, compile_seconds);

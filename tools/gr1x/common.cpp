@@ -119,12 +119,17 @@ game build_game(const loaded_spec& s, const common_options& o, double& seconds) 
 }
 
 std::optional<on_the_fly_result> explore_safety_spec(const loaded_spec& s, const common_options& o, init_mode mode,
-                                                     double& seconds) {
+                                                     bool want_strategy, double& seconds) {
     const auto start = std::chrono::steady_clock::now();
     progress_line line(!o.quiet);
-    std::optional<on_the_fly_result> r = solve_on_the_fly(s.spec, {.init = mode, .compile = compile_options_of(o, line, "exploring: ")});
+    std::optional<on_the_fly_result> r = solve_on_the_fly(
+        s.spec, {.init = mode, .compile = compile_options_of(o, line, "exploring: "), .want_strategy = want_strategy});
     seconds = seconds_since(start);
     return r;
+}
+
+void say_whole_game_needed(const common_options& o) {
+    if (!o.quiet) fmt::print(stderr, "gr1x: --on-the-fly: the system has a liveness line other than true; building the whole game\n");
 }
 
 solve_result solve_game(const game& g, const common_options& o, solve_options options, double& seconds) {

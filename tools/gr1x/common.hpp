@@ -90,7 +90,10 @@ game build_game(const loaded_spec& s, const common_options& o, double& seconds);
 /// solve_on_the_fly under `mode`, showing progress on stderr when it is a terminal and the work
 /// is slow; nullopt for a spec it does not apply to.
 std::optional<on_the_fly_result> explore_safety_spec(const loaded_spec& s, const common_options& o, init_mode mode,
-                                                     double& seconds);
+                                                     bool want_strategy, double& seconds);
+
+/// What --on-the-fly says on stderr (unless quiet) for a spec it does not apply to.
+void say_whole_game_needed(const common_options& o);
 
 /// Solves the game, showing progress on stderr when it is a terminal and the work is slow.
 solve_result solve_game(const game& g, const common_options& o, solve_options options, double& seconds);

@@ -20,6 +20,7 @@ namespace {
 
 struct machine_options : common_options {
     std::string output_format = "json";
+    bool on_the_fly = false;  // synth only
 };
 
 std::vector<std::string> format_names(const std::vector<machine_format>& formats) {
@@ -34,27 +35,38 @@ void add_output_format(CLI::App& cmd, machine_options& o, const std::vector<mach
         ->default_val("json");
 }
 
+// What synth or counter says when the verdict allows no machine of the kind asked for.
+int no_machine(const machine_options& o, bool realizable) {
+    if (!o.quiet)
+        std::cerr << (realizable ? "gr1x: REALIZABLE: there is no counterstrategy ('gr1x synth' writes a strategy)\n"
+                                 : "gr1x: UNREALIZABLE: there is no strategy ('gr1x counter' shows how the environment wins)\n");
+    return realizable ? exit_realizable : exit_unrealizable;
+}
+
 // synth (want_strategy) or counter: solves, then writes the machine the verdict allows.
 int run_machine(const machine_options& o, bool want_strategy) {
     const loaded_spec loaded = load_spec(o);
-    double seconds = 0;
-    const game g = build_game(loaded, o, seconds);
     const init_mode mode = o.init_mode(loaded.format);
-    const solve_result r =
-        solve_game(g, o, {.init = mode, .record_ranks = want_strategy, .record_counter_data = !want_strategy}, seconds);
-    const int verdict = r.realizable ? exit_realizable : exit_unrealizable;
-    if (r.realizable != want_strategy) {
-        if (!o.quiet)
-            std::cerr << (r.realizable ? "gr1x: REALIZABLE: there is no counterstrategy ('gr1x synth' writes a strategy)\n"
-                                       : "gr1x: UNREALIZABLE: there is no strategy ('gr1x counter' shows how the environment wins)\n");
-        return verdict;
-    }
     auto emit = [&](const auto& m, const char* kind) {
         write_output(o, write(m, *machine_format_from_name(o.output_format)));
         if (!o.quiet)
             std::cerr << fmt::format("gr1x: {} with {} nodes ({} before merging nodes of equal behaviour)\n", kind,
                                      m.nodes.size(), m.nodes_before_reduction);
     };
+    double seconds = 0;
+    if (o.on_the_fly) {
+        if (const std::optional<on_the_fly_result> r = explore_safety_spec(loaded, o, mode, true, seconds)) {
+            if (!r->realizable) return no_machine(o, false);
+            emit(r->machine, "strategy");
+            return exit_realizable;
+        }
+        say_whole_game_needed(o);
+    }
+    const game g = build_game(loaded, o, seconds);
+    const solve_result r =
+        solve_game(g, o, {.init = mode, .record_ranks = want_strategy, .record_counter_data = !want_strategy}, seconds);
+    const int verdict = r.realizable ? exit_realizable : exit_unrealizable;
+    if (r.realizable != want_strategy) return no_machine(o, r.realizable);
     const std::uint64_t limit = o.max_memory_mib << 20;
     if (want_strategy)
         emit(extract_strategy(loaded.spec, g, r, mode, limit), "strategy");
@@ -102,6 +114,10 @@ void add_machine_command(CLI::App& app, std::function<int()>& run, const char* n
     CLI::App* cmd = app.add_subcommand(name, description);
     o->add_to(*cmd, false);
     add_output_format(*cmd, *o, formats);
+    if (want_strategy)
+        cmd->add_flag("--on-the-fly", o->on_the_fly,
+                      "for a spec whose system liveness lines are all true (or absent): the strategy of check "
+                      "--on-the-fly's local solution, without the whole game; other specs build the whole game");
     cmd->callback([o, want_strategy, &run] { run = [o, want_strategy] { return run_machine(*o, want_strategy); }; });
 }
 
