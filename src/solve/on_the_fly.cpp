@@ -124,10 +124,9 @@ private:
         owner_.resize(root_choices_.size() + r.last, s);
         witness_.resize(owner_.size(), 0);
         for (std::uint32_t c = r.first; c < r.last && status_[s] != lost; ++c) rely(static_cast<std::uint32_t>(root_choices_.size()) + c);
-        if (expanded_ % 1024 == 0) {
-            check_memory();
-            report_progress(false);
-        }
+        // Every time: one state of cinderella_stepmother_n6c2_13_by_6 adds about 12 000 edges.
+        check_memory();
+        report_progress(false);
     }
 
     // Lets choice k rely on a reply not known to lose, preferring one into an expanded state,

@@ -76,6 +76,11 @@ TEST_CASE("check and synth --on-the-fly explore safety specs and build the whole
     CHECK(first_line(text.out) == "REALIZABLE");
     CHECK(text.out.find("explored: 100 states discovered, 100 expanded") != std::string::npos);
     CHECK(run_process(gr1x_cli + " check --on-the-fly --max-states 50 " + ring).exit_code == 3);
+    const std::string long_ring = write_temp("long_ring.structuredslugs", "[OUTPUT]\nx:0...999999\n[SYS_INIT]\nx = 0\n[SYS_TRANS]\n"
+                                                                        "x < 999999 -> x' = x + 1\nx = 999999 -> x' = 0\n");
+    auto memory = run_process(gr1x_cli + " check --on-the-fly --max-memory 8 " + long_ring);
+    CHECK(memory.exit_code == 3);
+    CHECK(memory.err.find("memory limit reached") != std::string::npos);
     const std::string machine = write_temp("ring.json", "");
     auto synth = run_process(gr1x_cli + " synth --on-the-fly " + ring + " -o " + machine);
     CHECK(synth.exit_code == 10);
