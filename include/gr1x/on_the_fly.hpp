@@ -16,8 +16,9 @@
 /// relied on it pick another reply. It stops when the initial condition is lost, or when
 /// every state some choice relies on is expanded, which makes those states a set the system
 /// can stay in: the verdict is exact either way, while the states explored may be a small part
-/// of the reachable ones (a realizable spec needs about one winning strategy's states). The
-/// states are those compile() builds, in another numbering.
+/// of the reachable ones (a realizable spec needs one winning strategy's states, and those of
+/// the losing replies tried before: bench/README.md). The states are those compile() builds,
+/// in another numbering.
 
 #include <gr1x/compile.hpp>
 #include <gr1x/solve.hpp>
