@@ -146,7 +146,6 @@ private:
     static constexpr std::uint32_t batch_states = 64;
     static constexpr std::uint64_t batch_replies = std::uint64_t{1} << 16;
     static constexpr std::uint64_t max_kept_batch_bytes = std::uint64_t{64} << 20;
-    static constexpr std::size_t prefetch_distance = 8;
 
     node_id insert(std::span<const std::uint64_t> state) { return insert(state, detail::hash_state(state)); }
     node_id insert(std::span<const std::uint64_t> state, std::uint64_t hash) {
@@ -263,7 +262,8 @@ private:
                 std::uint64_t hash = 0;  // of the replies kept, for shared_choice
                 for (std::uint32_t r = 0; r < replies; ++r, ++reply, bit += nbits) {
                     // Hide the table's cache misses: start loading a few replies ahead.
-                    if (reply + prefetch_distance < e.target_hashes.size()) table_.prefetch(e.target_hashes[reply + prefetch_distance]);
+                    if (reply + detail::state_table::prefetch_distance < e.target_hashes.size())
+                        table_.prefetch(e.target_hashes[reply + detail::state_table::prefetch_distance]);
                     const node_id t = insert(std::span(e.targets.data() + reply * w, w), e.target_hashes[reply]);
                     // Without the dropped variables, different replies can reach the same state.
                     if (dedupe) {

@@ -45,6 +45,10 @@ public:
         }
     }
 
+    /// How many inserts ahead callers prefetch: enough to hide a cache miss behind the inserts
+    /// in between, few enough that the prefetched slots are still cached when reached.
+    static constexpr std::size_t prefetch_distance = 8;
+
     /// Starts loading the slot where a state with hash `h` would be found.
     void prefetch(std::uint64_t h) const { __builtin_prefetch(&slots_[h & (slots_.size() - 1)]); }
 

@@ -6,8 +6,8 @@
 
 namespace gr1x::detail {
 
-successors::successors(const spec& s, const compile_options& options)
-    : c_(s, options.drop_unread_variables),
+successors::successors(const compiled_spec& c, const compile_options& options)
+    : c_(c),
       max_states_(options.max_states),
       table_(c_.layout.words),
       expander_(c_, 0, options.reuse_replies),
@@ -31,7 +31,7 @@ successors::range successors::expand(node_id s) {
     batch_.packed = packed_;
     expander_.expand(batch_);
     const range out{static_cast<std::uint32_t>(replies_.size()),
-                           static_cast<std::uint32_t>(replies_.size() + batch_.choice_counts[0])};
+                    static_cast<std::uint32_t>(replies_.size() + batch_.choice_counts[0])};
     std::size_t listing = 0, reply = 0;
     for (const std::uint32_t tmpl : batch_.choice_templates) {
         // A copy of a template has the replies of the choice that made it, which is stored:
@@ -47,7 +47,8 @@ successors::range successors::expand(node_id s) {
                               " states discovered");
         for (std::uint32_t r = 0; r < count; ++r, ++reply) {
             // Hide the table's cache misses: start loading a few replies ahead.
-            if (reply + prefetch_distance < batch_.target_hashes.size()) table_.prefetch(batch_.target_hashes[reply + prefetch_distance]);
+            if (reply + state_table::prefetch_distance < batch_.target_hashes.size())
+                table_.prefetch(batch_.target_hashes[reply + state_table::prefetch_distance]);
             targets_.push_back(insert(std::span(batch_.targets.data() + reply * w, w), batch_.target_hashes[reply]));
         }
         if (tmpl != no_template) {

@@ -20,8 +20,9 @@ namespace gr1x::detail {
 
 class successors {
 public:
-    /// Uses drop_unread_variables, reuse_replies and max_states of `options`.
-    successors(const spec& s, const compile_options& options);
+    /// Enumerates the initial states of `c`, which must outlive this; uses reuse_replies and
+    /// max_states of `options` (drop_unread_variables is `c`'s).
+    successors(const compiled_spec& c, const compile_options& options);
 
     const compiled_spec& compiled() const { return c_; }
     /// The initial states, grouped for the `ae` semantics.
@@ -48,11 +49,9 @@ public:
     std::uint64_t memory_bytes() const;
 
 private:
-    static constexpr std::size_t prefetch_distance = 8;  // as the game builder's merge
-
     node_id insert(std::span<const std::uint64_t> state, std::uint64_t hash);
 
-    compiled_spec c_;
+    const compiled_spec& c_;
     std::uint64_t max_states_;
     state_table table_;
     initial_states initial_;

@@ -227,8 +227,9 @@ private:
 std::optional<on_the_fly_result> solve_on_the_fly(const spec& s, const on_the_fly_options& options) {
     compile_options compile = options.compile;
     if (options.want_strategy) compile.drop_unread_variables = false;
-    successors succ(s, compile);
-    if (!only_true_guarantees(succ.compiled())) return std::nullopt;
+    const detail::compiled_spec c(s, compile.drop_unread_variables);
+    if (!only_true_guarantees(c)) return std::nullopt;
+    successors succ(c, compile);
     local_safety solver(succ, options);
     on_the_fly_result r;
     r.realizable = solver.run();

@@ -61,15 +61,15 @@ int report_on_the_fly(const check_options& o, const loaded_spec& loaded, init_mo
 
 int run_check(const check_options& o) {
     const loaded_spec loaded = load_spec(o);
+    const init_mode mode = o.init_mode(loaded.format);
     if (o.on_the_fly) {
         double seconds = 0;
-        if (const std::optional<on_the_fly_result> r = explore_safety_spec(loaded, o, o.init_mode(loaded.format), false, seconds))
-            return report_on_the_fly(o, loaded, o.init_mode(loaded.format), *r, seconds);
+        if (const std::optional<on_the_fly_result> r = explore_safety_spec(loaded, o, mode, false, seconds))
+            return report_on_the_fly(o, loaded, mode, *r, seconds);
         say_whole_game_needed(o);
     }
     double compile_seconds = 0;
     const game g = build_game(loaded, o, compile_seconds);
-    const init_mode mode = o.init_mode(loaded.format);
     double solve_seconds = 0;
     const solve_result r =
         solve_game(g, o, {.init = mode, .stop_early = !o.no_early_stop, .record_ranks = false}, solve_seconds);
