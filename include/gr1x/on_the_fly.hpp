@@ -36,9 +36,11 @@ struct on_the_fly_options {
     /// reuse_replies and progress apply as in compile(); the exploration runs on the calling
     /// thread, so `threads` is not read.
     compile_options compile;
-    /// Also give the system's strategy when the spec is realizable. The states are then stored
-    /// whole (compile.drop_unread_variables is not applied), so that its nodes hold every value.
+    /// Also give the system's strategy when the spec is realizable, or the environment's
+    /// counterstrategy when it is not. The states are then stored whole
+    /// (compile.drop_unread_variables is not applied), so that the nodes hold every value.
     bool want_strategy = false;
+    bool want_counterstrategy = false;
 };
 
 struct on_the_fly_result {
@@ -55,6 +57,11 @@ struct on_the_fly_result {
     /// answering every legal move with the reply its move relied on at the end (goal and rank
     /// 0). Memoryless, and not reduced.
     gr1x::strategy machine;
+    /// With options.want_counterstrategy and an unrealizable spec: the initial states the
+    /// verdict found lost (under `ae`, every initial state of one input), each node a state
+    /// shown to lose, making a move all of whose replies were shown to lose before it, so that
+    /// every play ends in a deadlock node (blocked_goal and env_goal none). Not reduced.
+    gr1x::counterstrategy counter;
 };
 
 /// The verdict of `s` under `options.init`, or nullopt when some liveness line of the system

@@ -31,6 +31,8 @@ public:
     std::uint32_t discovered() const { return table_.size(); }
     /// State s, packed as in compiled().layout; valid until the next expand().
     std::span<const std::uint64_t> state(node_id s) const { return table_.state(s); }
+    /// The id of a discovered state, or state_table::absent.
+    std::uint32_t find(std::span<const std::uint64_t> state) const { return table_.find(state); }
 
     struct range {
         std::uint32_t first, last;  ///< [first, last)

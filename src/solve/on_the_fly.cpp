@@ -1,11 +1,14 @@
 #include "compile/successors.hpp"
 #include "core/memory_limit.hpp"
+#include "strategy/full_valuations.hpp"
 
 #include <gr1x/error.hpp>
 #include <gr1x/on_the_fly.hpp>
+#include <gr1x/stepper.hpp>
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -77,11 +80,86 @@ public:
         for (std::uint32_t k = 0; k < root_choices_.size(); ++k) initial.push_back(node(k));
         for (std::size_t n = 0; n < state_of.size(); ++n) {
             strategy::node out;
-            const std::span<const std::uint64_t> packed = succ_.state(state_of[n]);
-            for (std::uint32_t v = 0; v < layout.variables.size(); ++v) out.values.push_back(layout.value(packed, v));
+            out.values = detail::values_of(layout, succ_.state(state_of[n]));
             const successors::range r = choices_of_[state_of[n]];
             for (std::uint32_t c = r.first; c < r.last; ++c) out.successors.push_back(node(static_cast<std::uint32_t>(root_choices_.size()) + c));
             m.nodes.push_back(std::move(out));
+        }
+        for (std::uint32_t n : initial) m.nodes[n].initial = true;
+        m.nodes_before_reduction = m.nodes.size();
+        return m;
+    }
+
+    // The counterstrategy of an unrealizable run. Every state it visits lost; each makes the
+    // move, of those whose replies all lost, nearest to a deadlock (deadlock_levels()). The
+    // stepper gives the inputs of the moves without replies, which the choices do not keep.
+    counterstrategy counter_machine(const spec& sp) const {
+        const std::vector<std::uint32_t> level = deadlock_levels();
+        stepper steps(sp);
+        const std::uint32_t w = steps.words();
+        counterstrategy m;
+        m.variables = sp.variables;
+        m.init = options_.init;
+        std::vector<std::uint32_t> node_of(status_.size(), none);
+        std::vector<node_id> state_of;  // per node; none for a deadlock node
+        std::map<detail::packed, std::uint32_t> deadlock_of;  // by the inputs no reply answers
+        auto node = [&](node_id t) {
+            if (node_of[t] == none) {
+                node_of[t] = static_cast<std::uint32_t>(m.nodes.size());
+                state_of.push_back(t);
+                m.nodes.push_back({detail::values_of(steps.layout(), succ_.state(t)), false, false, no_goal, no_goal, {}});
+            }
+            return node_of[t];
+        };
+        auto deadlock = [&](const detail::packed& inputs) {
+            const auto [it, fresh] = deadlock_of.try_emplace(inputs, static_cast<std::uint32_t>(m.nodes.size()));
+            if (fresh) {
+                state_of.push_back(none);
+                m.nodes.push_back({detail::values_of(steps.layout(), inputs), false, true, no_goal, no_goal, {}});
+            }
+            return it->second;
+        };
+        auto level_of = [&](std::span<const std::uint64_t> state) {
+            const std::uint32_t t = succ_.find(state);
+            return t != detail::state_table::absent ? level[t] : none;
+        };
+
+        std::vector<std::uint32_t> initial;
+        for (const stepper::initial_group& group : steps.initial_groups()) {
+            const std::size_t count = group.states.size() / w;
+            bool all_lost = true;
+            for (std::size_t i = 0; i < count && all_lost; ++i) all_lost = level_of(detail::item(group.states, i, w)) != none;
+            if (options_.init == init_mode::ae && !all_lost) continue;
+            if (options_.init == init_mode::ae && count == 0) {  // no initial output at all: the system is stuck at once
+                initial.push_back(deadlock(group.inputs));
+                break;
+            }
+            for (std::size_t i = 0; i < count; ++i)
+                if (const auto state = detail::item(group.states, i, w); level_of(state) != none)
+                    initial.push_back(node(succ_.find(state)));
+            if (options_.init == init_mode::ae) break;  // one input whose every initial state loses
+        }
+        if (initial.empty()) throw internal_error("no initial condition shown to lose for the counterstrategy");
+
+        for (std::size_t n = 0; n < m.nodes.size(); ++n) {
+            const node_id here = state_of[n];
+            if (here == none) continue;
+            std::uint32_t best = none, best_level = none;
+            for (std::uint32_t c = choices_of_[here].first; c < choices_of_[here].last && best_level != 0; ++c) {
+                std::uint32_t l = 0;  // the farthest reply's level
+                for (const node_id t : succ_.replies(c)) l = std::max(l, level[t]);
+                if (l < best_level) best = c, best_level = l;
+            }
+            if (best == none || best_level >= level[here]) throw internal_error("no move keeps a lost state losing");
+            std::vector<std::uint32_t> successors;
+            for (const node_id t : succ_.replies(best)) successors.push_back(node(t));
+            if (successors.empty()) {
+                const std::vector<stepper::move> moves = steps.moves(succ_.state(here));
+                const auto stuck = std::find_if(moves.begin(), moves.end(), [](const stepper::move& mv) { return mv.replies.empty(); });
+                if (stuck == moves.end()) throw internal_error("a choice without replies is no move of the spec");
+                successors.push_back(deadlock(stuck->inputs));
+            }
+            m.nodes[n].successors = std::move(successors);
         }
         for (std::uint32_t n : initial) m.nodes[n].initial = true;
         m.nodes_before_reduction = m.nodes.size();
@@ -92,6 +170,53 @@ public:
     std::uint64_t reply_visits() const { return reply_visits_; }
 
 private:
+    // Per state, how many moves the environment needs at most to deadlock the system, playing
+    // only the choices of lost states whose replies all lost (none for other states): an
+    // attractor over the explored part. The order in which states lost bounds it too, but the
+    // depth-first search makes that order far deeper than needed.
+    std::vector<std::uint32_t> deadlock_levels() const {
+        const auto base = static_cast<std::uint32_t>(root_choices_.size());
+        std::vector<std::uint32_t> level(status_.size(), none);
+        std::vector<std::uint32_t> waiting(succ_.choices(), 0);  // per choice: replies without a level
+        std::vector<std::uint32_t> first(status_.size() + 1, 0), users;  // per state: the choices it is a reply of
+        std::vector<node_id> frontier;
+        auto each_usable_choice = [&](auto&& f) {
+            for (node_id s = 0; s < status_.size(); ++s) {
+                if (status_[s] != lost) continue;
+                for (std::uint32_t c = choices_of_[s].first; c < choices_of_[s].last; ++c) {
+                    const std::span<const node_id> replies = succ_.replies(c);
+                    if (std::all_of(replies.begin(), replies.end(), [&](node_id t) { return status_[t] == lost; })) f(s, c, replies);
+                }
+            }
+        };
+        each_usable_choice([&](node_id, std::uint32_t, std::span<const node_id> replies) {
+            for (const node_id t : replies) ++first[t + 1];
+        });
+        for (std::size_t t = 0; t < status_.size(); ++t) first[t + 1] += first[t];
+        users.resize(first.back());
+        std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+        each_usable_choice([&](node_id s, std::uint32_t c, std::span<const node_id> replies) {
+            waiting[c] = static_cast<std::uint32_t>(replies.size());
+            for (const node_id t : replies) users[fill[t]++] = c;
+            if (replies.empty() && level[s] == none) {
+                level[s] = 1;
+                frontier.push_back(s);
+            }
+        });
+        for (std::size_t i = 0; i < frontier.size(); ++i) {  // breadth first: levels never decrease
+            const node_id t = frontier[i];
+            for (std::uint32_t u = first[t]; u < first[t + 1]; ++u) {
+                const std::uint32_t c = users[u];
+                const node_id s = owner_[base + c];
+                if (--waiting[c] == 0 && level[s] == none) {
+                    level[s] = level[t] + 1;
+                    frontier.push_back(s);
+                }
+            }
+        }
+        return level;
+    }
+
     // discovered: assumed winning, not expanded, relied on by no choice; pending: relied on,
     // waiting in pending_; expanded: winning as far as is known; lost: shown to lose.
     enum status_code : std::uint8_t { discovered, pending, expanded_state, lost };
@@ -112,13 +237,13 @@ private:
         if (status_.size() >= states) return;
         status_.resize(states, discovered);
         first_dependent_.resize(states, none);
-        if (options_.want_strategy) choices_of_.resize(states);
+        if (options_.want_strategy || options_.want_counterstrategy) choices_of_.resize(states);
     }
 
     void expand(node_id s) {
         const successors::range r = succ_.expand(s);
         ++expanded_;
-        if (options_.want_strategy) choices_of_[s] = r;
+        if (options_.want_strategy || options_.want_counterstrategy) choices_of_[s] = r;
         status_[s] = expanded_state;
         grow_to(succ_.discovered());
         owner_.resize(root_choices_.size() + r.last, s);
@@ -213,7 +338,7 @@ private:
     std::vector<std::uint8_t> status_;              // per state, a status_code
     std::vector<std::uint32_t> first_dependent_;    // per state: into dependents_, or none
     std::vector<dependent> dependents_;             // the choices that relied on a state, newest first
-    std::vector<successors::range> choices_of_;     // per state, with want_strategy: its choices once expanded
+    std::vector<successors::range> choices_of_;     // per state, with a machine wanted: its choices once expanded
     std::vector<node_id> owner_;                    // per choice: its state, or root
     std::vector<std::uint32_t> witness_;            // per choice: the index of the reply it relies on
     std::vector<node_id> pending_;                  // states to expand, the newest first (depth first)
@@ -226,7 +351,7 @@ private:
 
 std::optional<on_the_fly_result> solve_on_the_fly(const spec& s, const on_the_fly_options& options) {
     compile_options compile = options.compile;
-    if (options.want_strategy) compile.drop_unread_variables = false;
+    if (options.want_strategy || options.want_counterstrategy) compile.drop_unread_variables = false;
     const detail::compiled_spec c(s, compile.drop_unread_variables);
     if (!only_true_guarantees(c)) return std::nullopt;
     successors succ(c, compile);
@@ -242,6 +367,7 @@ std::optional<on_the_fly_result> solve_on_the_fly(const spec& s, const on_the_fl
     r.sys_goals = succ.compiled().goals[1].size();
     r.reply_visits = solver.reply_visits();
     if (options.want_strategy && r.realizable) r.machine = solver.machine(s);
+    if (options.want_counterstrategy && !r.realizable) r.counter = solver.counter_machine(s);
     return r;
 }
 

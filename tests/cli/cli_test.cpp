@@ -58,7 +58,7 @@ TEST_CASE("check --json prints the contract's fields", "[cli]") {
     CHECK(full.at("winning_initial_states") == 0);
 }
 
-TEST_CASE("check and synth --on-the-fly explore safety specs and build the whole game for the others", "[cli][on_the_fly]") {
+TEST_CASE("check, synth and counter --on-the-fly explore safety specs and build the whole game for the others", "[cli][on_the_fly]") {
     // The system must step around a ring of 100 values: every state is needed.
     const std::string ring = write_temp("ring.structuredslugs",
                                         "[OUTPUT]\nx:0...99\n[SYS_INIT]\nx = 0\n[SYS_TRANS]\nx < 99 -> x' = x + 1\nx = 99 -> x' = 0\n");
@@ -91,6 +91,15 @@ TEST_CASE("check and synth --on-the-fly explore safety specs and build the whole
     auto none = run_process(gr1x_cli + " synth --on-the-fly " + forced);
     CHECK(none.exit_code == 20);
     CHECK(none.out.empty());
+    // Two moves with a set: the system has to set b after each and may not twice in a row.
+    const std::string counter_file = write_temp("forced.json", "");
+    auto counter = run_process(gr1x_cli + " counter --on-the-fly " + forced + " -o " + counter_file);
+    CHECK(counter.exit_code == 20);
+    CHECK(counter.err.find("counterstrategy with 3 nodes") != std::string::npos);
+    CHECK(first_line(run_process(gr1x_cli + " verify " + forced + " " + counter_file).out) == "CORRECT counterstrategy");
+    auto no_counter = run_process(gr1x_cli + " counter --on-the-fly " + ring);
+    CHECK(no_counter.exit_code == 10);
+    CHECK(no_counter.out.empty());
     // A real guarantee: the whole game decides, and says so.
     auto live = run_process(gr1x_cli + " check --on-the-fly --json " + write_temp("u.structuredslugs", unrealizable));
     CHECK(live.exit_code == 20);

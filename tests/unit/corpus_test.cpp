@@ -61,6 +61,8 @@ std::vector<std::pair<fs::path, input_format>> inputs_of(const fs::path& root, c
 // The test decides what fits these limits quickly; bench/ measures the rest.
 constexpr std::uint64_t max_states = 400'000;
 constexpr std::uint64_t max_memory = std::uint64_t{512} << 20;
+// On the fly, the machines of the runs that discovered at most this many states are verified.
+constexpr std::uint64_t max_machine_states = 20'000;
 
 enum class decide { game, game_and_machines, on_the_fly };
 
@@ -68,7 +70,7 @@ enum class decide { game, game_and_machines, on_the_fly };
 // listed, not failed, and the count of decided specs must reach `min_decided`. With
 // decide::game_and_machines, each decided spec's strategy or counterstrategy must pass the
 // verifier; decide::on_the_fly takes the rows whose specs are safety specs (all the generated
-// ones) and solves them with solve_on_the_fly.
+// ones) and solves them with solve_on_the_fly, verifying the machines of the smaller runs.
 void check_corpus(bool (*filter)(const std::string&), std::size_t min_decided, decide how) {
     const bool with_machines = how == decide::game_and_machines;
     const fs::path root = fs::path(GR1X_SHARED_DIR) / "corpus" / "slugs";
@@ -97,6 +99,12 @@ void check_corpus(bool (*filter)(const std::string&), std::size_t min_decided, d
                         REQUIRE(r.has_value());
                         CHECK(r->realizable == (expected == "yes"));
                         ++decided;
+                        if (r->states > max_machine_states) continue;
+                        const on_the_fly_result m = *solve_on_the_fly(
+                            *parsed.spec, {.init = mode, .compile = limits, .want_strategy = true, .want_counterstrategy = true});
+                        const verdict v = m.realizable ? verify(*parsed.spec, m.machine, mode) : verify(*parsed.spec, m.counter, mode);
+                        INFO((m.realizable ? "strategy: " : "counterstrategy: ") << v.reason);
+                        CHECK(v.correct);
                     }
                     continue;
                 }

@@ -67,7 +67,8 @@ TEST_CASE("on the fly: the state limit", "[on_the_fly]") {
 // The random specs of the differential test with their system liveness lines left out, so
 // that each is a safety spec: both initial modes, with and without the dropped variables and
 // the copied replies, against the reference solver; never more states than the game has; and
-// the strategy of each realizable one passes the independent verifier.
+// the strategy of each realizable one, and the counterstrategy of each unrealizable one, pass
+// the independent verifier.
 TEST_CASE("random safety specs: on the fly agrees with the reference solver", "[random][on_the_fly]") {
     const std::uint64_t first_seed = seed_setting("GR1X_RANDOM_FIRST_SEED", 1);
     const std::uint64_t seed_count = seed_setting("GR1X_RANDOM_SEEDS", 6000);
@@ -97,12 +98,14 @@ TEST_CASE("random safety specs: on the fly agrees with the reference solver", "[
             }
             realizable += got->realizable;
             fewer_states += got->states < g.num_states();
-            if (!got->realizable) continue;
-            const auto with = solve_on_the_fly(s, {.init = mode, .compile = {.reuse_replies = reuse}, .want_strategy = true});
-            const verdict v = verify(s, with->machine, mode);
+            const auto with = solve_on_the_fly(
+                s, {.init = mode, .compile = {.reuse_replies = reuse}, .want_strategy = true, .want_counterstrategy = true});
+            const verdict v = got->realizable ? verify(s, with->machine, mode) : verify(s, with->counter, mode);
             if (!v.correct) {
                 ++failed;
-                if (failed <= 5) FAIL_CHECK("init " << init_mode_name(mode) << ": the strategy is wrong: " << v.reason);
+                if (failed <= 5)
+                    FAIL_CHECK("init " << init_mode_name(mode) << ": the " << (got->realizable ? "strategy" : "counterstrategy")
+                                       << " is wrong: " << v.reason);
             }
         }
     }

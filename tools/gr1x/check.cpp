@@ -64,7 +64,7 @@ int run_check(const check_options& o) {
     const init_mode mode = o.init_mode(loaded.format);
     if (o.on_the_fly) {
         double seconds = 0;
-        if (const std::optional<on_the_fly_result> r = explore_safety_spec(loaded, o, mode, false, seconds))
+        if (const std::optional<on_the_fly_result> r = explore_safety_spec(loaded, o, {.init = mode}, seconds))
             return report_on_the_fly(o, loaded, mode, *r, seconds);
         say_whole_game_needed(o);
     }

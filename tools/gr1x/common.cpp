@@ -118,12 +118,12 @@ game build_game(const loaded_spec& s, const common_options& o, double& seconds) 
     return g;
 }
 
-std::optional<on_the_fly_result> explore_safety_spec(const loaded_spec& s, const common_options& o, init_mode mode,
-                                                     bool want_strategy, double& seconds) {
+std::optional<on_the_fly_result> explore_safety_spec(const loaded_spec& s, const common_options& o,
+                                                     on_the_fly_options options, double& seconds) {
     const auto start = std::chrono::steady_clock::now();
     progress_line line(!o.quiet);
-    std::optional<on_the_fly_result> r = solve_on_the_fly(
-        s.spec, {.init = mode, .compile = compile_options_of(o, line, "exploring: "), .want_strategy = want_strategy});
+    options.compile = compile_options_of(o, line, "exploring: ");
+    std::optional<on_the_fly_result> r = solve_on_the_fly(s.spec, options);
     seconds = seconds_since(start);
     return r;
 }

@@ -87,10 +87,10 @@ std::string build_progress_text(const compile_progress& p);
 /// Builds the game, showing progress on stderr when it is a terminal and the work is slow.
 game build_game(const loaded_spec& s, const common_options& o, double& seconds);
 
-/// solve_on_the_fly under `mode`, showing progress on stderr when it is a terminal and the work
-/// is slow; nullopt for a spec it does not apply to.
-std::optional<on_the_fly_result> explore_safety_spec(const loaded_spec& s, const common_options& o, init_mode mode,
-                                                     bool want_strategy, double& seconds);
+/// solve_on_the_fly with `options` and the limits of `o`, showing progress on stderr when it is
+/// a terminal and the work is slow; nullopt for a spec it does not apply to.
+std::optional<on_the_fly_result> explore_safety_spec(const loaded_spec& s, const common_options& o,
+                                                     on_the_fly_options options, double& seconds);
 
 /// What --on-the-fly says on stderr (unless quiet) for a spec it does not apply to.
 void say_whole_game_needed(const common_options& o);

@@ -20,7 +20,7 @@ namespace {
 
 struct machine_options : common_options {
     std::string output_format = "json";
-    bool on_the_fly = false;  // synth only
+    bool on_the_fly = false;
 };
 
 std::vector<std::string> format_names(const std::vector<machine_format>& formats) {
@@ -55,10 +55,14 @@ int run_machine(const machine_options& o, bool want_strategy) {
     };
     double seconds = 0;
     if (o.on_the_fly) {
-        if (const std::optional<on_the_fly_result> r = explore_safety_spec(loaded, o, mode, true, seconds)) {
-            if (!r->realizable) return no_machine(o, false);
-            emit(r->machine, "strategy");
-            return exit_realizable;
+        const on_the_fly_options wanted{.init = mode, .want_strategy = want_strategy, .want_counterstrategy = !want_strategy};
+        if (const std::optional<on_the_fly_result> r = explore_safety_spec(loaded, o, wanted, seconds)) {
+            if (r->realizable != want_strategy) return no_machine(o, r->realizable);
+            if (want_strategy)
+                emit(r->machine, "strategy");
+            else
+                emit(r->counter, "counterstrategy");
+            return want_strategy ? exit_realizable : exit_unrealizable;
         }
         say_whole_game_needed(o);
     }
@@ -114,10 +118,10 @@ void add_machine_command(CLI::App& app, std::function<int()>& run, const char* n
     CLI::App* cmd = app.add_subcommand(name, description);
     o->add_to(*cmd, false);
     add_output_format(*cmd, *o, formats);
-    if (want_strategy)
-        cmd->add_flag("--on-the-fly", o->on_the_fly,
-                      "for a spec whose system liveness lines are all true (or absent): the strategy of check "
-                      "--on-the-fly's local solution, without the whole game; other specs build the whole game");
+    cmd->add_flag("--on-the-fly", o->on_the_fly,
+                  fmt::format("for a spec whose system liveness lines are all true (or absent): the {} of check "
+                              "--on-the-fly's local solution, without the whole game; other specs build the whole game",
+                              want_strategy ? "strategy" : "counterstrategy"));
     cmd->callback([o, want_strategy, &run] { run = [o, want_strategy] { return run_machine(*o, want_strategy); }; });
 }
 
