@@ -36,10 +36,11 @@ struct on_the_fly_options {
     /// reuse_replies and progress apply as in compile(); the exploration runs on the calling
     /// thread, so `threads` is not read.
     compile_options compile;
-    /// Also give the system's strategy when the spec is realizable, or the environment's
-    /// counterstrategy when it is not. The states are then stored whole
-    /// (compile.drop_unread_variables is not applied), so that the nodes hold every value.
+    /// Also give the system's strategy when the spec is realizable. The states are then stored
+    /// whole (compile.drop_unread_variables is not applied), so that its nodes hold every value.
     bool want_strategy = false;
+    /// Also give the environment's counterstrategy when the spec is unrealizable. Its nodes are
+    /// full valuations, stepped through the spec after the exploration.
     bool want_counterstrategy = false;
 };
 
@@ -52,15 +53,16 @@ struct on_the_fly_result {
     std::uint64_t initial_states = 0;
     std::uint64_t env_goals = 0, sys_goals = 0;  ///< as compile() would give the game
     std::uint64_t reply_visits = 0;              ///< replies inspected while choosing what to rely on
-    /// With options.strategy and a realizable spec: one node per state the solution relies on
+    /// With options.want_strategy and a realizable spec: one node per state the solution relies on
     /// (from the initial states the mode asks for, one per allowed input under `ae`), each
     /// answering every legal move with the reply its move relied on at the end (goal and rank
     /// 0). Memoryless, and not reduced.
     gr1x::strategy machine;
-    /// With options.want_counterstrategy and an unrealizable spec: the initial states the
-    /// verdict found lost (under `ae`, every initial state of one input), each node a state
-    /// shown to lose, making a move all of whose replies were shown to lose before it, so that
-    /// every play ends in a deadlock node (blocked_goal and env_goal none). Not reduced.
+    /// With options.want_counterstrategy and an unrealizable spec: from the initial states
+    /// shown to lose (under `ae`, every initial state of one input), each node a valuation whose
+    /// state was shown to lose, making the move, of those whose replies all lost, nearest to a
+    /// deadlock over the states explored, so that every play ends in a deadlock node
+    /// (blocked_goal and env_goal none). Not reduced.
     gr1x::counterstrategy counter;
 };
 

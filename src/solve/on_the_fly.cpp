@@ -90,9 +90,11 @@ public:
         return m;
     }
 
-    // The counterstrategy of an unrealizable run. Every state it visits lost; each makes the
-    // move, of those whose replies all lost, nearest to a deadlock (deadlock_levels()). The
-    // stepper gives the inputs of the moves without replies, which the choices do not keep.
+    // The counterstrategy of an unrealizable run, over full valuations: the stepper lists each
+    // node's moves with every variable, and a valuation is looked up as the explored state it
+    // projects to (the states may leave out variables no transition reads, as in the game).
+    // Every node projects to a lost state and makes the move, of those whose replies all lost,
+    // nearest to a deadlock (deadlock_levels()).
     counterstrategy counter_machine(const spec& sp) const {
         const std::vector<std::uint32_t> level = deadlock_levels();
         stepper steps(sp);
@@ -100,27 +102,30 @@ public:
         counterstrategy m;
         m.variables = sp.variables;
         m.init = options_.init;
-        std::vector<std::uint32_t> node_of(status_.size(), none);
-        std::vector<node_id> state_of;  // per node; none for a deadlock node
+        detail::state_table nodes(w);  // the valuations of the nodes that are not deadlocks
+        std::vector<std::uint32_t> valuation_of;  // per node: its index in `nodes`, or none for a deadlock
         std::map<detail::packed, std::uint32_t> deadlock_of;  // by the inputs no reply answers
-        auto node = [&](node_id t) {
-            if (node_of[t] == none) {
-                node_of[t] = static_cast<std::uint32_t>(m.nodes.size());
-                state_of.push_back(t);
-                m.nodes.push_back({detail::values_of(steps.layout(), succ_.state(t)), false, false, no_goal, no_goal, {}});
-            }
-            return node_of[t];
+        auto add = [&](std::span<const std::uint64_t> values, bool is_deadlock, std::uint32_t valuation) {
+            valuation_of.push_back(valuation);
+            m.nodes.push_back({detail::values_of(steps.layout(), values), false, is_deadlock, no_goal, no_goal, {}});
+            return static_cast<std::uint32_t>(m.nodes.size() - 1);
+        };
+        std::vector<std::uint32_t> node_of;  // per valuation in `nodes`
+        auto node = [&](std::span<const std::uint64_t> full) {
+            const std::uint32_t v = nodes.insert(full, detail::hash_state(full));
+            if (v == node_of.size()) node_of.push_back(add(full, false, v));
+            return node_of[v];
         };
         auto deadlock = [&](const detail::packed& inputs) {
             const auto [it, fresh] = deadlock_of.try_emplace(inputs, static_cast<std::uint32_t>(m.nodes.size()));
-            if (fresh) {
-                state_of.push_back(none);
-                m.nodes.push_back({detail::values_of(steps.layout(), inputs), false, true, no_goal, no_goal, {}});
-            }
+            if (fresh) add(inputs, true, none);
             return it->second;
         };
-        auto level_of = [&](std::span<const std::uint64_t> state) {
-            const std::uint32_t t = succ_.find(state);
+        const std::vector<std::uint64_t>& stored = succ_.compiled().stored_mask;
+        detail::packed projected(w);
+        auto level_of = [&](std::span<const std::uint64_t> full) {
+            for (std::uint32_t k = 0; k < w; ++k) projected[k] = full[k] & stored[k];
+            const std::uint32_t t = succ_.find(projected);
             return t != detail::state_table::absent ? level[t] : none;
         };
 
@@ -135,30 +140,28 @@ public:
                 break;
             }
             for (std::size_t i = 0; i < count; ++i)
-                if (const auto state = detail::item(group.states, i, w); level_of(state) != none)
-                    initial.push_back(node(succ_.find(state)));
+                if (const auto state = detail::item(group.states, i, w); level_of(state) != none) initial.push_back(node(state));
             if (options_.init == init_mode::ae) break;  // one input whose every initial state loses
         }
         if (initial.empty()) throw internal_error("no initial condition shown to lose for the counterstrategy");
 
         for (std::size_t n = 0; n < m.nodes.size(); ++n) {
-            const node_id here = state_of[n];
-            if (here == none) continue;
-            std::uint32_t best = none, best_level = none;
-            for (std::uint32_t c = choices_of_[here].first; c < choices_of_[here].last && best_level != 0; ++c) {
+            if (valuation_of[n] == none) continue;
+            const detail::packed here(nodes.state(valuation_of[n]).begin(), nodes.state(valuation_of[n]).end());
+            const std::uint32_t level_here = level_of(here);
+            const std::vector<stepper::move> moves = steps.moves(here);
+            // Of the moves whose replies all lost, the one nearest to a deadlock.
+            std::uint32_t best_level = none;
+            auto chosen = moves.end();
+            for (auto mv = moves.begin(); mv != moves.end() && best_level != 0; ++mv) {
                 std::uint32_t l = 0;  // the farthest reply's level
-                for (const node_id t : succ_.replies(c)) l = std::max(l, level[t]);
-                if (l < best_level) best = c, best_level = l;
+                for (std::size_t r = 0; r < mv->replies.size() / w && l != none; ++r) l = std::max(l, level_of(detail::item(mv->replies, r, w)));
+                if (l < best_level) best_level = l, chosen = mv;
             }
-            if (best == none || best_level >= level[here]) throw internal_error("no move keeps a lost state losing");
+            if (chosen == moves.end() || best_level >= level_here) throw internal_error("no move keeps a lost state losing");
             std::vector<std::uint32_t> successors;
-            for (const node_id t : succ_.replies(best)) successors.push_back(node(t));
-            if (successors.empty()) {
-                const std::vector<stepper::move> moves = steps.moves(succ_.state(here));
-                const auto stuck = std::find_if(moves.begin(), moves.end(), [](const stepper::move& mv) { return mv.replies.empty(); });
-                if (stuck == moves.end()) throw internal_error("a choice without replies is no move of the spec");
-                successors.push_back(deadlock(stuck->inputs));
-            }
+            if (chosen->replies.empty()) successors.push_back(deadlock(chosen->inputs));
+            for (std::size_t r = 0; r < chosen->replies.size() / w; ++r) successors.push_back(node(detail::item(chosen->replies, r, w)));
             m.nodes[n].successors = std::move(successors);
         }
         for (std::uint32_t n : initial) m.nodes[n].initial = true;
@@ -351,7 +354,7 @@ private:
 
 std::optional<on_the_fly_result> solve_on_the_fly(const spec& s, const on_the_fly_options& options) {
     compile_options compile = options.compile;
-    if (options.want_strategy || options.want_counterstrategy) compile.drop_unread_variables = false;
+    if (options.want_strategy) compile.drop_unread_variables = false;
     const detail::compiled_spec c(s, compile.drop_unread_variables);
     if (!only_true_guarantees(c)) return std::nullopt;
     successors succ(c, compile);
