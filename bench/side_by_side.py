@@ -88,8 +88,12 @@ class Tool:
 
 
 class Gr1x(Tool):
+    def __init__(self, name, path, fmt, extra):
+        super().__init__(name, path, fmt)
+        self.extra = extra
+
     def argv(self, spec, init):
-        return [self.path, "check", spec, "--json", "--quiet", "--init", init]
+        return [self.path, "check", spec, "--json", "--quiet", "--init", init] + self.extra
 
     def verdict(self, code, out, err):
         return {10: "yes", 20: "no"}.get(code)
@@ -200,9 +204,11 @@ def main():
     ap.add_argument("--init", choices=["ae", "all"], default="ae")
     ap.add_argument("--csv", help="write the rows as CSV here")
     ap.add_argument("--plot", help="write time and memory vs size plots here (.png or .svg)")
+    ap.add_argument("--on-the-fly", action="store_true",
+                    help="run gr1x check --on-the-fly (safety specs; 'states' is then the states it discovered)")
     a = ap.parse_args()
 
-    tools = [Gr1x("gr1x", a.gr1x, None)]
+    tools = [Gr1x("gr1x", a.gr1x, None, ["--on-the-fly"] if a.on_the_fly else [])]
     for cls, name, fmt, given in ((Slugs, "slugs", "slugsin", a.slugs), (Gr1c, "gr1c", "spc", a.gr1c)):
         path = given or shutil.which(name)
         if path:

@@ -63,6 +63,15 @@ if(GR1X_NODE)
   set_tests_properties(browser_play PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 
+# The side-by-side runner (bench/side_by_side.py) with stand-ins for slugs; skips without python3.
+find_program(GR1X_PYTHON3 python3)
+if(GR1X_PYTHON3)
+  add_test(NAME side_by_side_runner
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/side_by_side_test.sh ${GR1X_PYTHON3} $<TARGET_FILE:gr1x>
+                   ${CMAKE_CURRENT_BINARY_DIR}/side_by_side_work)
+  set_tests_properties(side_by_side_runner PROPERTIES TIMEOUT 300)
+endif()
+
 # The installed library carries sanitizer instrumentation that a plain consumer cannot link.
 if(NOT GR1X_SANITIZE)
   add_subdirectory(package)
