@@ -135,10 +135,12 @@ def convert(gr1x, spec, fmt, folder):
     return target
 
 
-def family_and_size(path):
-    """'factory_4x3_1' -> ('factory', None); sizes come from gr1x's state counts."""
+def family_of(path):
+    """The name up to its first part with a digit: 'factory_assembly_5x3_1_4errors' ->
+    'factory_assembly', 'gridworld_8x8_2' -> 'gridworld', 'firefighting30' -> 'firefighting'.
+    Sizes come from gr1x's state counts."""
     stem = os.path.splitext(os.path.basename(path))[0]
-    return re.sub(r"[_-]?\d[\dx_-]*$", "", stem) or stem
+    return re.sub(r"\d+$", "", re.sub(r"[_-][^_-]*\d.*$", "", stem)) or stem
 
 
 def plot(rows, tools, target):
@@ -251,7 +253,7 @@ def main():
                     rss[t.name] = max(rss[t.name], peak)
                     if t.name == "gr1x" and code in (10, 20):
                         game = json.loads(out)
-            row = {"spec": spec, "family": family_and_size(spec), "states": game.get("states"), "edges": game.get("edges")}
+            row = {"spec": spec, "family": family_of(spec), "states": game.get("states"), "edges": game.get("edges")}
             for n in files:
                 row[f"{n}_median_s"] = statistics.median(times[n]) if times[n] else None
                 row[f"{n}_rss_kib"] = rss[n]

@@ -60,4 +60,16 @@ import csv, sys
 row = next(csv.DictReader(open(sys.argv[1])))
 assert row["gr1x_verdict"] == "yes" and row["states"] == "2", row
 EOF
-echo "side_by_side.py: agreeing, disagreeing and --on-the-fly runs as expected"
+# Families, for the crossover lines: the name up to its first part with a digit.
+"$python" - "$(dirname "$runner")" <<'EOF' || fail "family names"
+import sys
+sys.dont_write_bytecode = True  # leave no cache in the source tree
+sys.path.insert(0, sys.argv[1])
+from side_by_side import family_of
+for name, family in [("cinderella_stepmother_n5c2_6_by_4.slugsin", "cinderella_stepmother"),
+                     ("factory_assembly_5x3_1_4errors.slugsin", "factory_assembly"),
+                     ("gridworld_8x8_2.slugsin", "gridworld"), ("lift_12.structuredslugs", "lift"),
+                     ("firefighting30.spec", "firefighting")]:
+    assert family_of("/some/dir/" + name) == family, (name, family_of(name))
+EOF
+echo "side_by_side.py: agreeing, disagreeing and --on-the-fly runs, and family names, as expected"
