@@ -27,6 +27,9 @@ struct play_options {
     unsigned threads = 0;
     std::uint64_t max_states = 0;        ///< 0: no limit; throws limit_error beyond
     std::uint64_t max_memory_bytes = 0;  ///< 0: compile()'s default; throws limit_error beyond
+    /// For a safety spec, the machine of solve_on_the_fly (on_the_fly.hpp) instead of the whole
+    /// game's; other specs solve the whole game either way.
+    bool on_the_fly = false;
 };
 
 /// The spec, solved, with the machine the person plays against.

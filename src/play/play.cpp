@@ -5,6 +5,7 @@
 
 #include <gr1x/compile.hpp>
 #include <gr1x/error.hpp>
+#include <gr1x/on_the_fly.hpp>
 #include <gr1x/play.hpp>
 
 #include <algorithm>
@@ -38,17 +39,27 @@ std::vector<std::int64_t> evaluate_all(const expr_store& store, const valuation&
 }  // namespace
 
 play_game::play_game(gr1x::spec s, const play_options& options) : spec_(std::move(s)), init_(options.init) {
-    const game g = compile(spec_, {.max_states = options.max_states, .max_memory_bytes = options.max_memory_bytes, .threads = options.threads});
-    const solve_result solved = solve(g, {.init = init_,
-                                          .threads = options.threads,
-                                          .stop_early = false,
-                                          .record_ranks = true,
-                                          .record_counter_data = true,
-                                          .max_memory_bytes = options.max_memory_bytes});
-    if (solved.realizable)
-        strategy_ = extract_strategy(spec_, g, solved, init_, options.max_memory_bytes);
-    else
-        counterstrategy_ = extract_counterstrategy(spec_, g, solved, init_, options.max_memory_bytes);
+    const compile_options limits{.max_states = options.max_states, .max_memory_bytes = options.max_memory_bytes, .threads = options.threads};
+    std::optional<on_the_fly_result> local;
+    if (options.on_the_fly)
+        local = solve_on_the_fly(spec_, {.init = init_, .compile = limits, .want_strategy = true, .want_counterstrategy = true});
+    if (local && local->realizable) {
+        strategy_ = std::move(local->machine);
+    } else if (local) {
+        counterstrategy_ = std::move(local->counter);
+    } else {
+        const game g = compile(spec_, limits);
+        const solve_result solved = solve(g, {.init = init_,
+                                              .threads = options.threads,
+                                              .stop_early = false,
+                                              .record_ranks = true,
+                                              .record_counter_data = true,
+                                              .max_memory_bytes = options.max_memory_bytes});
+        if (solved.realizable)
+            strategy_ = extract_strategy(spec_, g, solved, init_, options.max_memory_bytes);
+        else
+            counterstrategy_ = extract_counterstrategy(spec_, g, solved, init_, options.max_memory_bytes);
+    }
     if (realizable() && std::none_of(strategy_->nodes.begin(), strategy_->nodes.end(), [](const auto& n) { return n.initial; }))
         throw usage_error("there is nothing to play: no state satisfies the initial conditions");
 }

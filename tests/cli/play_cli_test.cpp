@@ -92,6 +92,35 @@ TEST_CASE("play --script: the transcript of Fig. 4, an illegal move, and the liv
     CHECK(contains(s[8], "Along it you never reach:\n  line 30: Visit porch"));
 }
 
+TEST_CASE("play --on-the-fly: a safety spec against the machine of the local solution", "[cli][play][on_the_fly]") {
+    // The system has to copy a into b and may not set b twice in a row: the environment sets a
+    // twice and the robot is stuck.
+    const std::string forced =
+        write_temp("forced.structuredslugs", "[INPUT]\na\n[OUTPUT]\nb\n[SYS_INIT]\n!b\n[SYS_TRANS]\nb' <-> a'\n!(b & b')\n");
+    const std::string script = write_temp("forced_play.txt", "toggle b\ngo\n");
+    const auto r = run_process(gr1x_cli + " play --on-the-fly " + forced + " --script " + script);
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    const std::vector<std::string> s = screens(r.out);
+    REQUIRE(s.size() == 3);
+    CHECK(contains(s[0], "you play the robot against the environment's counterstrategy"));
+    CHECK(contains(s[0], "The environment now sets: a=on"));
+    CHECK(contains(s[2], "Checkmate: no possible system moves"));
+    CHECK(contains(s[2], "line 9: !(b & b')"));
+    // A realizable one: the person plays the environment against the strategy.
+    const std::string ring = write_temp("ring_play.structuredslugs", "[INPUT]\nd\n[OUTPUT]\nx:0...3\n[SYS_INIT]\nx = 0\n"
+                                                                     "[SYS_TRANS]\nx' = x + 1 | x = 3 & x' = 0\n");
+    const auto ring_play = run_process(gr1x_cli + " play --on-the-fly " + ring + " --script " +
+                                       write_temp("ring_play.txt", "toggle d\ngo\n"));
+    INFO(ring_play.out << ring_play.err);
+    REQUIRE(ring_play.exit_code == 0);
+    const std::vector<std::string> t = screens(ring_play.out);
+    REQUIRE(t.size() == 3);
+    CHECK(contains(t[0], "you play the environment against the robot's strategy"));
+    CHECK(contains(t[2], "Sensors: d=on"));
+    CHECK(contains(t[2], "Actions: x=1"));
+}
+
 TEST_CASE("play --script: a line it cannot understand is bad input at its line", "[cli][play]") {
     const std::string script = write_temp("bad.txt", "move bedroom\n  fly away\n");
     const auto r = run_process(gr1x_cli + " play " + listing2 + " --script " + script);

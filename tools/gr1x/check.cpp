@@ -11,7 +11,6 @@ namespace {
 
 struct check_options : common_options {
     bool no_early_stop = false;
-    bool on_the_fly = false;
 };
 
 // The fields every check --json starts with.
@@ -121,9 +120,7 @@ void add_check_command(CLI::App& app, std::function<int()>& run) {
     o->add_to(*cmd, true);
     cmd->add_flag("--no-early-stop", o->no_early_stop,
                   "finish the fixpoint even after an initial state is lost (exact winning-state counts)");
-    cmd->add_flag("--on-the-fly", o->on_the_fly,
-                  "for a spec whose system liveness lines are all true (or absent): expand only the states the verdict "
-                  "needs, on one thread (JSON: solver \"on-the-fly\", states = discovered); other specs build the whole game");
+    o->add_on_the_fly(*cmd, "decide without the whole game (JSON: solver \"on-the-fly\", states = discovered)");
     cmd->callback([o, &run] { run = [o] { return run_check(*o); }; });
 }
 

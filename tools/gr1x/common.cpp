@@ -48,6 +48,12 @@ void common_options::add_game_options(CLI::App& command) {
         ->default_val(0);
 }
 
+void common_options::add_on_the_fly(CLI::App& command, const std::string& what) {
+    command.add_flag("--on-the-fly", on_the_fly,
+                     "for a spec whose system liveness lines are all true (or absent): " + what +
+                         ", expanding only the states the verdict needs, on one thread; other specs build the whole game");
+}
+
 gr1x::init_mode common_options::init_mode(input_format spec_format) const {
     if (init.empty()) return default_init(spec_format);
     return init == "all" ? gr1x::init_mode::all : gr1x::init_mode::ae;

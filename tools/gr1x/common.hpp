@@ -42,11 +42,14 @@ struct common_options {
     std::string output;
     bool quiet = false;
     bool all_variables = false;
+    bool on_the_fly = false;
 
     /// Adds SPEC and the options every command that builds a game takes (--json when `json_result`).
     void add_to(CLI::App& command, bool json_result);
     /// Adds SPEC, --format, --init, --threads, --max-states and --max-memory only.
     void add_game_options(CLI::App& command);
+    /// Adds --on-the-fly: for a safety spec, `what` comes from solve_on_the_fly.
+    void add_on_the_fly(CLI::App& command, const std::string& what);
     /// --init, or the default of the spec's format.
     gr1x::init_mode init_mode(input_format spec_format) const;
 };

@@ -20,7 +20,6 @@ namespace {
 
 struct machine_options : common_options {
     std::string output_format = "json";
-    bool on_the_fly = false;
 };
 
 std::vector<std::string> format_names(const std::vector<machine_format>& formats) {
@@ -118,10 +117,7 @@ void add_machine_command(CLI::App& app, std::function<int()>& run, const char* n
     CLI::App* cmd = app.add_subcommand(name, description);
     o->add_to(*cmd, false);
     add_output_format(*cmd, *o, formats);
-    cmd->add_flag("--on-the-fly", o->on_the_fly,
-                  fmt::format("for a spec whose system liveness lines are all true (or absent): the {} of check "
-                              "--on-the-fly's local solution, without the whole game; other specs build the whole game",
-                              want_strategy ? "strategy" : "counterstrategy"));
+    o->add_on_the_fly(*cmd, fmt::format("the {} of check --on-the-fly's local solution", want_strategy ? "strategy" : "counterstrategy"));
     cmd->callback([o, want_strategy, &run] { run = [o, want_strategy] { return run_machine(*o, want_strategy); }; });
 }
 

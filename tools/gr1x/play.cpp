@@ -88,6 +88,7 @@ void add_play_command(CLI::App& app, std::function<int()>& run) {
         "play", "play the robot against the environment's counterstrategy (or, for a realizable spec, the environment "
                 "against the robot's strategy) in the terminal; exit code 0 (1: a script line it cannot read, 2: nothing to play)");
     o->add_game_options(*cmd);
+    o->add_on_the_fly(*cmd, "play against the machine of check --on-the-fly's local solution");
     cmd->add_flag("--json", o->json, "speak JSON lines on stdin/stdout instead of text (see below)");
     cmd->add_option("--script", o->script, "read the commands from this file and print the transcript (one command per "
                                            "line, # comments); with --json, JSON request lines");

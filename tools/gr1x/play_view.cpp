@@ -135,7 +135,8 @@ play_setup load_play(const common_options& o) {
     play_options options{.init = o.init_mode(loaded.format),
                          .threads = o.threads,
                          .max_states = o.max_states,
-                         .max_memory_bytes = o.max_memory_mib << 20};
+                         .max_memory_bytes = o.max_memory_mib << 20,
+                         .on_the_fly = o.on_the_fly};
     std::shared_ptr<const play_game> game;
     try {
         game = std::make_shared<const play_game>(loaded.spec, options);

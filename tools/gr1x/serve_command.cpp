@@ -16,6 +16,7 @@ void add_serve_subcommand(CLI::App& app, std::function<int()>& run, std::functio
     auto o = std::make_shared<serve_options>();
     CLI::App* cmd = app.add_subcommand("serve", "play the game of 'gr1x play' in a browser, on the region map when the spec has one");
     o->add_game_options(*cmd);
+    o->add_on_the_fly(*cmd, "play against the machine of check --on-the-fly's local solution");
     cmd->add_option("--host", o->host, "address to listen on")->capture_default_str();
     cmd->add_option("--port", o->port, "port to listen on; 0 picks a free one (the URL is printed)")
         ->capture_default_str()
