@@ -68,7 +68,8 @@ struct on_the_fly_result {
 
 /// The verdict of `s` under `options.init`, or nullopt when some liveness line of the system
 /// is not `true` (then only the whole game decides: compile() and solve()). Throws
-/// limit_error when a limit of `options.compile` is reached.
+/// limit_error when a limit of `options.compile` is reached, the memory limit also while a
+/// machine is built (writing it out is not counted).
 std::optional<on_the_fly_result> solve_on_the_fly(const spec& s, const on_the_fly_options& options = {});
 
 }  // namespace gr1x

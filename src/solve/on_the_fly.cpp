@@ -78,12 +78,15 @@ public:
         };
         std::vector<std::uint32_t> initial;
         for (std::uint32_t k = 0; k < root_choices_.size(); ++k) initial.push_back(node(k));
+        std::uint64_t machine_bytes = 4 * node_of.size();
         for (std::size_t n = 0; n < state_of.size(); ++n) {
             strategy::node out;
             out.values = detail::values_of(layout, succ_.state(state_of[n]));
             const successors::range r = choices_of_[state_of[n]];
             for (std::uint32_t c = r.first; c < r.last; ++c) out.successors.push_back(node(static_cast<std::uint32_t>(root_choices_.size()) + c));
+            machine_bytes += node_bytes(out) + 4;
             m.nodes.push_back(std::move(out));
+            if (n % 1024 == 0) check_memory(machine_bytes, "the strategy");
         }
         for (std::uint32_t n : initial) m.nodes[n].initial = true;
         m.nodes_before_reduction = m.nodes.size();
@@ -97,6 +100,7 @@ public:
     // nearest to a deadlock (deadlock_levels()).
     counterstrategy counter_machine(const spec& sp) const {
         const std::vector<std::uint32_t> level = deadlock_levels();
+        std::uint64_t machine_bytes = 4 * level.size();
         stepper steps(sp);
         const std::uint32_t w = steps.words();
         counterstrategy m;
@@ -108,6 +112,7 @@ public:
         auto add = [&](std::span<const std::uint64_t> values, bool is_deadlock, std::uint32_t valuation) {
             valuation_of.push_back(valuation);
             m.nodes.push_back({detail::values_of(steps.layout(), values), false, is_deadlock, no_goal, no_goal, {}});
+            machine_bytes += node_bytes(m.nodes.back()) + 8;
             return static_cast<std::uint32_t>(m.nodes.size() - 1);
         };
         std::vector<std::uint32_t> node_of;  // per valuation in `nodes`
@@ -162,7 +167,9 @@ public:
             std::vector<std::uint32_t> successors;
             if (chosen->replies.empty()) successors.push_back(deadlock(chosen->inputs));
             for (std::size_t r = 0; r < chosen->replies.size() / w; ++r) successors.push_back(node(detail::item(chosen->replies, r, w)));
+            machine_bytes += 4 * successors.capacity();
             m.nodes[n].successors = std::move(successors);
+            if (n % 1024 == 0) check_memory(machine_bytes + nodes.memory_bytes(), "the counterstrategy");
         }
         for (std::uint32_t n : initial) m.nodes[n].initial = true;
         m.nodes_before_reduction = m.nodes.size();
@@ -196,6 +203,7 @@ private:
             for (const node_id t : replies) ++first[t + 1];
         });
         for (std::size_t t = 0; t < status_.size(); ++t) first[t + 1] += first[t];
+        check_memory(4 * (level.size() + waiting.size() + 2 * first.size() + first.back()), "the counterstrategy");
         users.resize(first.back());
         std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
         each_usable_choice([&](node_id s, std::uint32_t c, std::span<const node_id> replies) {
@@ -318,11 +326,19 @@ private:
                8 * owner_.capacity() + 4 * pending_.capacity() + sizeof(successors::range) * choices_of_.capacity();
     }
 
-    void check_memory() const {
-        if (memory_bytes() > memory_limit_)
-            throw limit_error("memory limit reached: exploring needs more than " + std::to_string(memory_limit_ >> 20) +
-                              " MiB; " + std::to_string(succ_.discovered()) + " states discovered, " +
-                              std::to_string(expanded_) + " expanded");
+    // `beside`: what a machine being built takes besides the exploration (`what`).
+    void check_memory(std::uint64_t beside = 0, const char* what = "exploring") const {
+        if (memory_bytes() + beside > memory_limit_)
+            throw limit_error(std::string("memory limit reached: ") + what + " needs more than " +
+                              std::to_string(memory_limit_ >> 20) + " MiB; " + std::to_string(succ_.discovered()) +
+                              " states discovered, " + std::to_string(expanded_) + " expanded");
+    }
+
+    // What a machine's node takes: the node, its values and its successors. Writing the
+    // machine out is not counted, as for the whole game's machines.
+    template <class Node>
+    static std::uint64_t node_bytes(const Node& n) {
+        return sizeof(Node) + 8 * n.values.capacity() + 4 * n.successors.capacity();
     }
 
     void report_progress(bool force) {

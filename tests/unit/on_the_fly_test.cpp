@@ -64,6 +64,33 @@ TEST_CASE("on the fly: the state limit", "[on_the_fly]") {
     CHECK_THROWS_AS(solve_on_the_fly(s, {.compile = {.max_states = 50}}), limit_error);
 }
 
+TEST_CASE("on the fly: the memory limit also holds while a machine is built", "[on_the_fly]") {
+    // The environment counts up a chain of 50 000 values, where the system is stuck (realizable
+    // without that line): the machines have a node per state, which take more memory than the
+    // exploration, so some limits let the exploration finish and stop the machine.
+    const std::string chain = "[INPUT]\nx:0...49999\n[OUTPUT]\ny\n[ENV_INIT]\nx = 0\n[ENV_TRANS]\n"
+                              "x < 49999 -> x' = x + 1\nx = 49999 -> x' = x\n";
+    for (const bool stuck : {true, false}) {
+        const spec s = parsed(chain + (stuck ? "[SYS_TRANS]\nx = 49999 -> y & !y\n" : ""));
+        const std::string machine = stuck ? "the counterstrategy" : "the strategy";
+        INFO(machine);
+        bool machine_stopped = false;
+        for (std::uint64_t mib = 4; mib <= 64; mib += mib / 4) {
+            try {
+                const auto r = solve_on_the_fly(s, {.compile = {.max_memory_bytes = mib << 20},
+                                                    .want_strategy = true,
+                                                    .want_counterstrategy = true});
+                CHECK(r->realizable == !stuck);
+            } catch (const limit_error& e) {
+                machine_stopped |= std::string(e.what()).find(machine + " needs more than") != std::string::npos;
+            }
+        }
+        CHECK(machine_stopped);
+        const auto r = solve_on_the_fly(s, {.want_strategy = true, .want_counterstrategy = true});
+        CHECK((stuck ? r->counter.nodes.size() : r->machine.nodes.size()) >= 50'000);
+    }
+}
+
 // The random specs of the differential test with their system liveness lines left out, so
 // that each is a safety spec: both initial modes, with and without the dropped variables and
 // the copied replies, against the reference solver; never more states than the game has; and
