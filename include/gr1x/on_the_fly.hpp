@@ -40,7 +40,9 @@ struct on_the_fly_options {
     /// whole (compile.drop_unread_variables is not applied), so that its nodes hold every value.
     bool want_strategy = false;
     /// Also give the environment's counterstrategy when the spec is unrealizable. Its nodes are
-    /// full valuations, stepped through the spec after the exploration.
+    /// full valuations, stepped through the spec after the exploration. With both machines
+    /// wanted and unread variables dropped, a realizable spec is explored twice: first with
+    /// them dropped, then whole for the strategy (whose figures the result then gives).
     bool want_counterstrategy = false;
 };
 

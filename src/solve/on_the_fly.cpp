@@ -369,6 +369,19 @@ private:
 }  // namespace
 
 std::optional<on_the_fly_result> solve_on_the_fly(const spec& s, const on_the_fly_options& options) {
+    if (options.want_strategy && options.want_counterstrategy && options.compile.drop_unread_variables) {
+        // Only a strategy needs every variable in the states (a counterstrategy steps full
+        // valuations itself), and keeping them can cost much more (cinderella_stepmother
+        // n5c3_12_by_9: 0.77 s against 19.9 s): explore as check does, and again, whole, only
+        // when the spec turns out realizable.
+        on_the_fly_options verdict_first = options;
+        verdict_first.want_strategy = false;
+        std::optional<on_the_fly_result> r = solve_on_the_fly(s, verdict_first);
+        if (!r || !r->realizable) return r;
+        on_the_fly_options strategy_only = options;
+        strategy_only.want_counterstrategy = false;
+        return solve_on_the_fly(s, strategy_only);
+    }
     compile_options compile = options.compile;
     if (options.want_strategy) compile.drop_unread_variables = false;
     const detail::compiled_spec c(s, compile.drop_unread_variables);
