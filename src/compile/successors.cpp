@@ -22,7 +22,15 @@ node_id successors::insert(std::span<const std::uint64_t> state, std::uint64_t h
     return id;
 }
 
-successors::range successors::expand(node_id s) {
+std::uint32_t successors::choice_without_replies() {
+    if (without_replies_ == ~std::uint32_t{0}) {
+        without_replies_ = static_cast<std::uint32_t>(replies_.size());
+        replies_.push_back({0, 0});
+    }
+    return without_replies_;
+}
+
+std::span<const std::uint32_t> successors::expand(node_id s) {
     const std::uint32_t w = c_.layout.words;
     const std::span<const std::uint64_t> state = table_.state(s);
     packed_.assign(state.begin(), state.end());
@@ -30,18 +38,22 @@ successors::range successors::expand(node_id s) {
     batch_.state_count = 1;
     batch_.packed = packed_;
     expander_.expand(batch_);
-    const range out{static_cast<std::uint32_t>(replies_.size()),
-                    static_cast<std::uint32_t>(replies_.size() + batch_.choice_counts[0])};
+    state_choices_.clear();
+    moves_ += batch_.choice_counts[0];
     std::size_t listing = 0, reply = 0;
     for (const std::uint32_t tmpl : batch_.choice_templates) {
-        // A copy of a template has the replies of the choice that made it, which is stored:
-        // the expander's batches of one state come in the order it made them.
+        // A copy of a template is the choice that made it, which is stored: the expander's
+        // batches of one state come in the order it made them.
         if (copies_template(tmpl)) {
-            replies_.push_back(replies_[template_choices_[tmpl / 2]]);
+            state_choices_.push_back(template_choices_[tmpl / 2]);
+            continue;
+        }
+        const std::uint32_t count = batch_.reply_counts[listing++];
+        if (count == 0 && tmpl == no_template) {
+            state_choices_.push_back(choice_without_replies());
             continue;
         }
         const std::uint32_t begin = static_cast<std::uint32_t>(targets_.size());
-        const std::uint32_t count = batch_.reply_counts[listing++];
         if (std::uint64_t{begin} + count >= ~std::uint32_t{0})
             throw limit_error("edge limit reached: more than 2^32 replies stored; " + std::to_string(table_.size()) +
                               " states discovered");
@@ -51,18 +63,20 @@ successors::range successors::expand(node_id s) {
                 table_.prefetch(batch_.target_hashes[reply + state_table::prefetch_distance]);
             targets_.push_back(insert(std::span(batch_.targets.data() + reply * w, w), batch_.target_hashes[reply]));
         }
+        const auto choice = static_cast<std::uint32_t>(replies_.size());
         if (tmpl != no_template) {
             if (template_choices_.size() <= tmpl / 2) template_choices_.resize(tmpl / 2 + 1);
-            template_choices_[tmpl / 2] = static_cast<std::uint32_t>(replies_.size());
+            template_choices_[tmpl / 2] = choice;
         }
         replies_.push_back({begin, static_cast<std::uint32_t>(targets_.size())});
+        state_choices_.push_back(choice);
     }
-    return out;
+    return state_choices_;
 }
 
 std::uint64_t successors::memory_bytes() const {
     return table_.memory_bytes() + sizeof(node_id) * targets_.capacity() + sizeof(range) * replies_.capacity() +
-           batch_.memory_bytes();
+           4 * (template_choices_.capacity() + state_choices_.capacity()) + batch_.memory_bytes();
 }
 
 }  // namespace gr1x::detail

@@ -26,7 +26,8 @@ bool only_true_guarantees(const detail::compiled_spec& c) {
 // The local fixpoint (see on_the_fly.hpp). The initial condition is one more node, the root,
 // with the shape of a state: its "choices" are the groups of initial states (`ae`: every group
 // needs one winning state) or each initial state alone (`all`). Choices are numbered with the
-// root's first, then the expanded states' choices in the order successors hands them out.
+// root's first, then successors' choices. States may share a choice (successors.hpp): each
+// choice keeps its owners, and loses them all when its replies all lose.
 class local_safety {
 public:
     local_safety(successors& succ, const on_the_fly_options& o)
@@ -37,13 +38,12 @@ public:
         } else {
             for (std::size_t k = 0; k < init.states.size(); ++k) root_choices_.push_back(std::span(init.states).subspan(k, 1));
         }
-        owner_.assign(root_choices_.size(), root);
-        witness_.assign(root_choices_.size(), 0);
+        grow_choices();
     }
 
     bool run() {
         grow_to(succ_.discovered());
-        for (std::uint32_t k = 0; k < root_choices_.size() && !root_lost_; ++k) rely(k);
+        for (std::uint32_t k = 0; k < root_choices_.size() && !root_lost_; ++k) own(k, root);
         while (!root_lost_) {
             propagate_losses();
             if (root_lost_ || pending_.empty()) break;
@@ -69,7 +69,8 @@ public:
         std::vector<std::uint32_t> node_of(status_.size(), none);
         std::vector<node_id> state_of;
         auto node = [&](std::uint32_t k) {
-            const node_id t = replies_of(k)[witness_[k]];
+            const node_id t = relied(k);
+            if (t == none) throw internal_error("a choice of the strategy relies on no reply");
             if (node_of[t] == none) {
                 node_of[t] = static_cast<std::uint32_t>(state_of.size());
                 state_of.push_back(t);
@@ -82,8 +83,7 @@ public:
         for (std::size_t n = 0; n < state_of.size(); ++n) {
             strategy::node out;
             out.values = detail::values_of(layout, succ_.state(state_of[n]));
-            const successors::range r = choices_of_[state_of[n]];
-            for (std::uint32_t c = r.first; c < r.last; ++c) out.successors.push_back(node(static_cast<std::uint32_t>(root_choices_.size()) + c));
+            for (const std::uint32_t c : choices_of(state_of[n])) out.successors.push_back(node(static_cast<std::uint32_t>(root_choices_.size()) + c));
             machine_bytes += node_bytes(out) + 4;
             m.nodes.push_back(std::move(out));
             if (n % 1024 == 0) check_memory(machine_bytes, "the strategy");
@@ -185,45 +185,55 @@ private:
     // attractor over the explored part. The order in which states lost bounds it too, but the
     // depth-first search makes that order far deeper than needed.
     std::vector<std::uint32_t> deadlock_levels() const {
-        const auto base = static_cast<std::uint32_t>(root_choices_.size());
         std::vector<std::uint32_t> level(status_.size(), none);
-        std::vector<std::uint32_t> waiting(succ_.choices(), 0);  // per choice: replies without a level
-        std::vector<std::uint32_t> first(status_.size() + 1, 0), users;  // per state: the choices it is a reply of
+        std::vector<std::uint32_t> waiting(succ_.choices(), none);  // per usable choice: replies without a level
+        std::vector<std::uint32_t> first_user(status_.size() + 1, 0), users;  // per state: the choices it is a reply of
+        std::vector<std::uint32_t> first_owner(succ_.choices() + 1, 0), owners;  // per choice: the lost states it is of
         std::vector<node_id> frontier;
         auto each_usable_choice = [&](auto&& f) {
             for (node_id s = 0; s < status_.size(); ++s) {
                 if (status_[s] != lost) continue;
-                for (std::uint32_t c = choices_of_[s].first; c < choices_of_[s].last; ++c) {
+                for (const std::uint32_t c : choices_of(s)) {
                     const std::span<const node_id> replies = succ_.replies(c);
                     if (std::all_of(replies.begin(), replies.end(), [&](node_id t) { return status_[t] == lost; })) f(s, c, replies);
                 }
             }
         };
-        each_usable_choice([&](node_id, std::uint32_t, std::span<const node_id> replies) {
-            for (const node_id t : replies) ++first[t + 1];
-        });
-        for (std::size_t t = 0; t < status_.size(); ++t) first[t + 1] += first[t];
-        check_memory(4 * (level.size() + waiting.size() + 2 * first.size() + first.back()), "the counterstrategy");
-        users.resize(first.back());
-        std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
-        each_usable_choice([&](node_id s, std::uint32_t c, std::span<const node_id> replies) {
-            waiting[c] = static_cast<std::uint32_t>(replies.size());
-            for (const node_id t : replies) users[fill[t]++] = c;
-            if (replies.empty() && level[s] == none) {
-                level[s] = 1;
-                frontier.push_back(s);
+        // Counts, then fills, each usable choice's owners and (once per choice) its replies' users.
+        auto fill_lists = [&](auto&& add_owner, auto&& add_user) {
+            each_usable_choice([&](node_id s, std::uint32_t c, std::span<const node_id> replies) {
+                add_owner(s, c);
+                if (waiting[c] != none) return;
+                waiting[c] = static_cast<std::uint32_t>(replies.size());
+                for (const node_id t : replies) add_user(t, c);
+            });
+        };
+        fill_lists([&](node_id, std::uint32_t c) { ++first_owner[c + 1]; }, [&](node_id t, std::uint32_t) { ++first_user[t + 1]; });
+        for (std::size_t t = 0; t < status_.size(); ++t) first_user[t + 1] += first_user[t];
+        for (std::size_t c = 0; c < waiting.size(); ++c) first_owner[c + 1] += first_owner[c];
+        check_memory(4 * (level.size() + waiting.size() + 2 * (first_user.size() + first_owner.size()) + first_user.back() +
+                          first_owner.back()),
+                     "the counterstrategy");
+        users.resize(first_user.back());
+        owners.resize(first_owner.back());
+        std::vector<std::uint32_t> user_fill(first_user.begin(), first_user.end() - 1);
+        std::vector<std::uint32_t> owner_fill(first_owner.begin(), first_owner.end() - 1);
+        std::fill(waiting.begin(), waiting.end(), none);
+        fill_lists([&](node_id s, std::uint32_t c) { owners[owner_fill[c]++] = s; },
+                   [&](node_id t, std::uint32_t c) { users[user_fill[t]++] = c; });
+        auto reach = [&](std::uint32_t c, std::uint32_t l) {  // choice c's replies all have levels below l
+            for (std::uint32_t o = first_owner[c]; o < first_owner[c + 1]; ++o) {
+                if (level[owners[o]] != none) continue;
+                level[owners[o]] = l;
+                frontier.push_back(owners[o]);
             }
-        });
+        };
+        for (std::uint32_t c = 0; c < waiting.size(); ++c)
+            if (waiting[c] == 0) reach(c, 1);
         for (std::size_t i = 0; i < frontier.size(); ++i) {  // breadth first: levels never decrease
             const node_id t = frontier[i];
-            for (std::uint32_t u = first[t]; u < first[t + 1]; ++u) {
-                const std::uint32_t c = users[u];
-                const node_id s = owner_[base + c];
-                if (--waiting[c] == 0 && level[s] == none) {
-                    level[s] = level[t] + 1;
-                    frontier.push_back(s);
-                }
-            }
+            for (std::uint32_t u = first_user[t]; u < first_user[t + 1]; ++u)
+                if (--waiting[users[u]] == 0) reach(users[u], level[t] + 1);
         }
         return level;
     }
@@ -234,15 +244,32 @@ private:
     static constexpr node_id root = ~node_id{0};
     static constexpr std::uint32_t none = ~std::uint32_t{0};
 
-    struct dependent {
-        std::uint32_t choice;
-        std::uint32_t next;  // the next dependent of the same state, or none
+    struct link {
+        std::uint32_t item;  // a choice (dependents) or a state (owners)
+        std::uint32_t next;  // the next link of the same list, or none
     };
+    // witness_ of a choice not yet relied on, and of one whose replies all lost.
+    static constexpr std::uint32_t unrelied = none, lost_choice = none - 1;
 
     std::span<const node_id> replies_of(std::uint32_t k) const {
         return k < root_choices_.size() ? root_choices_[k] : succ_.replies(k - static_cast<std::uint32_t>(root_choices_.size()));
     }
-    bool owner_lost(std::uint32_t k) const { return owner_[k] == root ? root_lost_ : status_[owner_[k]] == lost; }
+    bool is_lost(node_id s) const { return s == root ? root_lost_ : status_[s] == lost; }
+    // The reply choice k relies on, or none.
+    node_id relied(std::uint32_t k) const { return witness_[k] < lost_choice ? replies_of(k)[witness_[k]] : none; }
+
+    // Whether some owner of choice k is not known to lose. Drops the lost owners at the front of
+    // its list, so that each is passed over once.
+    bool live(std::uint32_t k) {
+        std::uint32_t& o = first_owner_[k];
+        while (o != none && is_lost(owners_[o].item)) o = owners_[o].next;
+        return o != none;
+    }
+
+    std::span<const std::uint32_t> choices_of(node_id s) const {
+        const auto [first, last] = choices_of_[s];
+        return std::span(state_choices_).subspan(first, last - first);
+    }
 
     void grow_to(std::uint32_t states) {
         if (status_.size() >= states) return;
@@ -251,22 +278,51 @@ private:
         if (options_.want_strategy || options_.want_counterstrategy) choices_of_.resize(states);
     }
 
+    void grow_choices() {
+        const std::size_t count = root_choices_.size() + succ_.choices();
+        first_owner_.resize(count, none);
+        witness_.resize(count, unrelied);
+    }
+
     void expand(node_id s) {
-        const successors::range r = succ_.expand(s);
+        const std::span<const std::uint32_t> choices = succ_.expand(s);
         ++expanded_;
-        if (options_.want_strategy || options_.want_counterstrategy) choices_of_[s] = r;
+        if (options_.want_strategy || options_.want_counterstrategy) {
+            const auto first = static_cast<std::uint32_t>(state_choices_.size());
+            state_choices_.insert(state_choices_.end(), choices.begin(), choices.end());
+            choices_of_[s] = {first, static_cast<std::uint32_t>(state_choices_.size())};
+        }
         status_[s] = expanded_state;
         grow_to(succ_.discovered());
-        owner_.resize(root_choices_.size() + r.last, s);
-        witness_.resize(owner_.size(), 0);
-        for (std::uint32_t c = r.first; c < r.last && status_[s] != lost; ++c) rely(static_cast<std::uint32_t>(root_choices_.size()) + c);
+        grow_choices();
+        for (std::size_t i = 0; i < choices.size() && status_[s] != lost; ++i)
+            own(static_cast<std::uint32_t>(root_choices_.size()) + choices[i], s);
         // Every time: one state of cinderella_stepmother_n6c2_13_by_6 adds about 12 000 edges.
         check_memory();
         report_progress(false);
     }
 
+    // Makes s an owner of choice k: s loses if k has lost; else k relies on a reply again if it
+    // has none yet or its reply lost while k had no owner left, and that reply is to be
+    // expanded if it was put back while nothing relied on it.
+    void own(std::uint32_t k, node_id s) {
+        owners_.push_back({s, first_owner_[k]});
+        first_owner_[k] = static_cast<std::uint32_t>(owners_.size() - 1);
+        if (witness_[k] == lost_choice) {
+            lose(s);
+            return;
+        }
+        const node_id t = relied(k);
+        if (t == none || status_[t] == lost) {
+            rely(k);
+        } else if (status_[t] == discovered) {
+            status_[t] = pending;
+            pending_.push_back(t);
+        }
+    }
+
     // Lets choice k rely on a reply not known to lose, preferring one into an expanded state,
-    // then one already pending (either adds no work); its owner loses when there is none.
+    // then one already pending (either adds no work); its owners lose when there is none.
     void rely(std::uint32_t k) {
         const std::span<const node_id> replies = replies_of(k);
         std::uint32_t best = none;
@@ -278,7 +334,9 @@ private:
             if (st == expanded_state) break;
         }
         if (best == none) {
-            lose(owner_[k]);
+            witness_[k] = lost_choice;
+            for (std::uint32_t o = first_owner_[k]; o != none; o = owners_[o].next)
+                if (!is_lost(owners_[o].item)) lose(owners_[o].item);
             return;
         }
         witness_[k] = best;
@@ -300,30 +358,33 @@ private:
         losses_.push_back(s);
     }
 
-    // Each choice that relied on a state that lost relies on another reply.
+    // Each choice with an owner left that relied on a state that lost relies on another reply.
+    // A choice without one keeps its reply, until own() gives it an owner again.
     void propagate_losses() {
         while (!losses_.empty() && !root_lost_) {
             const node_id t = losses_.back();
             losses_.pop_back();
             for (std::uint32_t d = first_dependent_[t]; d != none && !root_lost_; d = dependents_[d].next) {
-                const std::uint32_t k = dependents_[d].choice;
+                const std::uint32_t k = dependents_[d].item;
                 // Entries of choices that have moved on since stay behind in the lists.
-                if (!owner_lost(k) && replies_of(k)[witness_[k]] == t) rely(k);
+                if (relied(k) == t && live(k)) rely(k);
             }
         }
     }
 
-    bool relied_on(node_id t) const {
+    bool relied_on(node_id t) {
         for (std::uint32_t d = first_dependent_[t]; d != none; d = dependents_[d].next) {
-            const std::uint32_t k = dependents_[d].choice;
-            if (!owner_lost(k) && replies_of(k)[witness_[k]] == t) return true;
+            const std::uint32_t k = dependents_[d].item;
+            if (relied(k) == t && live(k)) return true;
         }
         return false;
     }
 
     std::uint64_t memory_bytes() const {
-        return succ_.memory_bytes() + status_.capacity() + 4 * first_dependent_.capacity() + 8 * dependents_.capacity() +
-               8 * owner_.capacity() + 4 * pending_.capacity() + sizeof(successors::range) * choices_of_.capacity();
+        return succ_.memory_bytes() + status_.capacity() +
+               4 * (first_dependent_.capacity() + first_owner_.capacity() + witness_.capacity() + pending_.capacity() +
+                    state_choices_.capacity()) +
+               8 * (dependents_.capacity() + owners_.capacity() + choices_of_.capacity());
     }
 
     // `beside`: what a machine being built takes besides the exploration (`what`).
@@ -346,7 +407,7 @@ private:
         const auto now = std::chrono::steady_clock::now();
         if (!force && now - last_progress_ < std::chrono::milliseconds(250)) return;
         last_progress_ = now;
-        options_.compile.progress({succ_.discovered(), expanded_, succ_.choices() + succ_.stored_replies()});
+        options_.compile.progress({succ_.discovered(), expanded_, succ_.moves() + succ_.stored_replies()});
     }
 
     successors& succ_;
@@ -356,10 +417,12 @@ private:
     bool root_lost_ = false;
     std::vector<std::uint8_t> status_;              // per state, a status_code
     std::vector<std::uint32_t> first_dependent_;    // per state: into dependents_, or none
-    std::vector<dependent> dependents_;             // the choices that relied on a state, newest first
-    std::vector<successors::range> choices_of_;     // per state, with a machine wanted: its choices once expanded
-    std::vector<node_id> owner_;                    // per choice: its state, or root
-    std::vector<std::uint32_t> witness_;            // per choice: the index of the reply it relies on
+    std::vector<link> dependents_;                  // the choices that relied on a state, newest first
+    std::vector<std::uint32_t> first_owner_;        // per choice: into owners_, or none
+    std::vector<link> owners_;                      // the states (or root) whose choice it is, newest first
+    std::vector<std::uint32_t> witness_;            // per choice: the index of the reply it relies on, or unrelied, lost_choice
+    std::vector<std::uint32_t> state_choices_;      // with a machine wanted: the expanded states' choices, state by state
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> choices_of_;  // per state, with a machine wanted: its range of state_choices_
     std::vector<node_id> pending_;                  // states to expand, the newest first (depth first)
     std::vector<node_id> losses_;                   // states shown to lose, not yet propagated
     std::uint64_t expanded_ = 0, reply_visits_ = 0;
@@ -393,7 +456,7 @@ std::optional<on_the_fly_result> solve_on_the_fly(const spec& s, const on_the_fl
     r.states = succ.discovered();
     r.expanded_states = solver.expanded();
     r.choices = succ.choices();
-    r.edges = succ.choices() + succ.stored_replies();
+    r.edges = succ.moves() + succ.stored_replies();
     r.initial_states = succ.initial().states.size();
     r.env_goals = succ.compiled().goals[0].size();
     r.sys_goals = succ.compiled().goals[1].size();
