@@ -56,6 +56,25 @@ TEST_CASE("on the fly: a realizable spec needs only a strategy's states", "[on_t
     CHECK(compile(s).num_states() == 201);
 }
 
+TEST_CASE("on the fly: moves with the same replies share a choice", "[on_the_fly]") {
+    // From y the environment may set any x' >= y, and the system must copy it: 55 moves from
+    // the 10 states, but only 10 different sets of replies, one per value of x'.
+    const std::string base = "[INPUT]\nx:0...9\n[OUTPUT]\ny:0...9\n[SYS_INIT]\ny = 0\n[ENV_TRANS]\nx' >= y\n"
+                             "[SYS_TRANS]\ny' = x'\n";
+    const auto shared = solve_on_the_fly(parsed(base));
+    REQUIRE(shared.has_value());
+    CHECK(shared->realizable);
+    CHECK(shared->expanded_states == 10);
+    CHECK(shared->choices == 10);
+    CHECK(shared->edges == 55 + 10);
+    const auto apart = solve_on_the_fly(parsed(base), {.compile = {.reuse_replies = false}});
+    CHECK(apart->choices == 55);
+    CHECK(apart->edges == 55 + 55);
+    // Once y = 9 may not stay, the choice x' = 9 loses, for every state at once.
+    const auto lost = solve_on_the_fly(parsed(base + "y = 9 -> y' != 9\n"));
+    CHECK_FALSE(lost->realizable);
+}
+
 TEST_CASE("on the fly: the state limit", "[on_the_fly]") {
     // Staying is forbidden, so the system must walk the whole ring of 100 values.
     const spec s = parsed("[OUTPUT]\nx:0...99\n[SYS_INIT]\nx = 0\n[SYS_TRANS]\nx < 99 -> x' = x + 1\nx = 99 -> x' = 0\n");
