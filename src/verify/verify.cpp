@@ -26,7 +26,10 @@ public:
     explicit evaluator(const expr_store& e) : e_(e), memo_(e.size()), stamp_(e.size(), 0) {}
 
     std::int64_t value(expr_id root, const values& now, const values& next) {
-        ++epoch_;
+        if (++epoch_ == 0) {  // after 2^32 evaluations: the stamps of old ones would match again
+            std::fill(stamp_.begin(), stamp_.end(), 0);
+            epoch_ = 1;
+        }
         std::vector<std::pair<expr_id, bool>>& stack = stack_;
         stack.assign(1, {root, false});
         while (!stack.empty()) {
