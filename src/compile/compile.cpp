@@ -115,7 +115,10 @@ void release_freed_memory() {
 class builder {
 public:
     builder(const spec& s, const compile_options& o)
-        : c_(s, o.drop_unread_variables), options_(o), table_(c_.layout.words), serial_expert_(std::in_place, c_, next_expander_++, o.reuse_replies) {
+        : c_(s, o.drop_unread_variables),
+          options_(o),
+          table_(c_.layout.words),
+          serial_expert_(std::in_place, c_, next_expander_++, o.reuse_replies, detail::builder_templates) {
         memory_limit_ = detail::memory_limit(o.max_memory_bytes);
         parts_.layout = c_.layout;
         parts_.choice_begin = {0};
@@ -199,7 +202,7 @@ private:
         if (!experts_) {
             experts_.emplace([this] {
                 if (!serial_expert_ || std::this_thread::get_id() != builder_thread_)
-                    return expander(c_, next_expander_++, options_.reuse_replies);
+                    return expander(c_, next_expander_++, options_.reuse_replies, detail::builder_templates);
                 expander own = std::move(*serial_expert_);
                 serial_expert_.reset();
                 return own;

@@ -127,10 +127,26 @@ private:
     std::uint64_t resets_ = 0;
 };
 
+// How many reply templates, and moves by class, an expander keeps before it starts them anew.
+struct template_bounds {
+    std::uint64_t templates, moves;
+};
+// The game builder's. There templates only spare enumerating replies (the merge shares choice
+// nodes by their replies anyway), so they stay small enough for the caches. cinderella_stepmother
+// n5c2_7_by_4 has 13 M moves of 2 560 classes; on one thread it took 1.07 s keeping 2^16 moves
+// and 0.74 s keeping 2^18, where gridworld_40 took 1-3 % longer and the peak grew by 16 MiB
+// (with words_by_ids for the moves, 2^18 cost gridworld_40 9 %); with 2^20 templates and 2^21
+// moves, gridworld_40 took 28 % longer.
+inline constexpr template_bounds builder_templates{std::uint64_t{1} << 16, std::uint64_t{1} << 18};
+// On-the-fly solving's. There a template decides which moves share a choice (successors.hpp),
+// and fewer choices leave less to solve: cinderella_stepmother n6c3_10_by_6 made 912 256 choices
+// in 7.4 s with builder_templates, 207 503 in 4.1 s with these (bench/README.md).
+inline constexpr template_bounds exploring_templates{std::uint64_t{1} << 20, std::uint64_t{1} << 21};
+
 // Per-thread successor enumeration.
 class expander {
 public:
-    expander(const compiled_spec& c, std::uint32_t index, bool reuse_replies)
+    expander(const compiled_spec& c, std::uint32_t index, bool reuse_replies, template_bounds bounds)
         : index_(index),
           c_(c),
           slots_(c.domains),
@@ -139,6 +155,7 @@ public:
           goals_(c),
           reuse_replies_(reuse_replies),
           templates_on_(reuse_replies),
+          bounds_(bounds),
           templates_by_move_(1 + 2 * c.layout.words) {}
 
     void expand(expansion& e) {
@@ -324,8 +341,8 @@ private:
     // Templates are keyed by residual ids, which lapse when a cache is trimmed: they start anew
     // then, and when there are many.
     void restart_stale_templates() {
-        if (templates_by_move_.size() >= max_moves_kept) templates_by_move_.clear();
-        if (sys_ws_->trims == seen_trims_ && goals_.resets() == seen_resets_ && next_template_ < max_templates) return;
+        if (templates_by_move_.size() >= bounds_.moves) templates_by_move_.clear();
+        if (sys_ws_->trims == seen_trims_ && goals_.resets() == seen_resets_ && next_template_ < bounds_.templates) return;
         templates_.clear();
         next_template_ = 0;
         classes_.clear();
@@ -359,12 +376,6 @@ private:
         c_.forget(slots_, c_.n, goal_outputs_);
     }
 
-    // Templates start anew past max_templates, the moves kept by class past max_moves_kept.
-    // cinderella_stepmother n5c2_7_by_4 has 13 M moves of 2 560 classes; on one thread it took
-    // 1.07 s keeping 2^16 moves and 0.74 s keeping 2^18, where gridworld_40 took 1-3 % longer
-    // and the peak grew by 16 MiB (with words_by_ids for the moves, 2^18 cost gridworld_40 9 %).
-    static constexpr std::uint64_t max_templates = std::uint64_t{1} << 16;
-    static constexpr std::uint64_t max_moves_kept = std::uint64_t{1} << 18;
     static constexpr std::uint32_t no_replies = detail::id_by_key::absent - 1;  // in templates_by_move_
     static constexpr std::uint64_t template_trial = 512;
     static constexpr std::uint64_t min_hit_share = 16;
@@ -381,6 +392,7 @@ private:
     std::vector<std::uint64_t> moves_, replies_;
     bool solvable_ = false, replies_known_ = false;  // of the current move's SYS_TRANS residuals
     bool reuse_replies_, templates_on_;
+    template_bounds bounds_;
     std::uint64_t skipped_choices_ = 0, retry_after_ = 4096;  // while templates are off
     detail::words_by_ids templates_;          // the template id by key_
     detail::words_by_ids classes_;            // a state's class by its residuals
