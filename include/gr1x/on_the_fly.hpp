@@ -50,8 +50,8 @@ struct on_the_fly_result {
     bool realizable = false;
     std::uint64_t states = 0;          ///< discovered: initial, or a reply of an expanded state
     std::uint64_t expanded_states = 0;  ///< whose choices were built
-    std::uint64_t choices = 0;          ///< of the expanded states
-    std::uint64_t edges = 0;            ///< state -> choice edges and reply edges built
+    std::uint64_t choices = 0;          ///< of the expanded states; moves known to have the same replies share one
+    std::uint64_t edges = 0;            ///< the expanded states' moves (state -> choice edges) and the choices' replies
     std::uint64_t initial_states = 0;
     std::uint64_t env_goals = 0, sys_goals = 0;  ///< as compile() would give the game
     std::uint64_t reply_visits = 0;              ///< replies inspected while choosing what to rely on
