@@ -313,12 +313,17 @@ private:
             return;
         }
         const node_id t = relied(k);
-        if (t == none || status_[t] == lost) {
+        if (t == none || status_[t] == lost)
             rely(k);
-        } else if (status_[t] == discovered) {
-            status_[t] = pending;
-            pending_.push_back(t);
-        }
+        else
+            make_pending(t);
+    }
+
+    // Puts a state relied on into pending_ unless it is there, expanded or lost.
+    void make_pending(node_id t) {
+        if (status_[t] != discovered) return;
+        status_[t] = pending;
+        pending_.push_back(t);
     }
 
     // Lets choice k rely on a reply not known to lose, preferring one into an expanded state,
@@ -343,10 +348,7 @@ private:
         const node_id t = replies[best];
         dependents_.push_back({k, first_dependent_[t]});
         first_dependent_[t] = static_cast<std::uint32_t>(dependents_.size() - 1);
-        if (status_[t] == discovered) {
-            status_[t] = pending;
-            pending_.push_back(t);
-        }
+        make_pending(t);
     }
 
     void lose(node_id s) {
