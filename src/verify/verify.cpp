@@ -1,7 +1,7 @@
 // The independent checker. It reads only the spec IR: formulas are evaluated by walking the
 // expression DAG, legal moves are enumerated by assigning variables one at a time and testing
-// each conjunct once everything it reads is assigned, and cycles are found with Boost's
-// strongly connected components.
+// each conjunct, in three-valued logic, as they are assigned, and cycles are found with
+// Boost's strongly connected components.
 
 #include <gr1x/verify.hpp>
 
@@ -10,48 +10,57 @@
 
 #include <algorithm>
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
+#include <tuple>
 
 namespace gr1x {
 namespace {
 
 using values = std::vector<std::int64_t>;
 
-// Two-valued evaluation of formulas on a step (now, next), iterative so that deep slugsin
-// formulas cannot exhaust the stack.
+// The value of a variable not assigned yet, while moves are enumerated.
+constexpr std::int64_t unknown = std::numeric_limits<std::int64_t>::min();
+
+// Evaluation of formulas on a step (now, next): two-valued, or three-valued (Kleene) where some
+// variables are unknown. Each formula's subformulas are listed once in post-order, so that deep
+// slugsin formulas cannot exhaust the stack and each evaluation is one pass over the list,
+// shared subformulas computed once.
 class evaluator {
 public:
-    explicit evaluator(const expr_store& e) : e_(e), memo_(e.size()), stamp_(e.size(), 0) {}
+    explicit evaluator(const expr_store& e) : e_(e), memo_(e.size()), order_(e.size()), listed_(e.size(), false) {}
 
-    std::int64_t value(expr_id root, const values& now, const values& next) {
-        if (++epoch_ == 0) {  // after 2^32 evaluations: the stamps of old ones would match again
-            std::fill(stamp_.begin(), stamp_.end(), 0);
-            epoch_ = 1;
-        }
-        std::vector<std::pair<expr_id, bool>>& stack = stack_;
-        stack.assign(1, {root, false});
-        while (!stack.empty()) {
-            auto [id, ready] = stack.back();
-            stack.pop_back();
-            if (stamp_[id] == epoch_) continue;
-            const expr_node& n = e_[id];
-            const bool leaf = n.op == expr_op::constant || n.op == expr_op::variable;
-            if (!leaf && !ready) {
-                stack.push_back({id, true});
-                stack.push_back({n.lhs, false});
-                if (n.op != expr_op::negation) stack.push_back({n.rhs, false});
-                continue;
-            }
-            memo_[id] = compute(n, now, next);
-            stamp_[id] = epoch_;
-        }
-        return memo_[root];
+    bool holds(expr_id root, const values& now, const values& next) {
+        for (const expr_id id : post_order(root)) memo_[id] = compute(e_[id], now, next);
+        return memo_[root] != 0;
     }
-    bool holds(expr_id root, const values& now, const values& next) { return value(root, now, next) != 0; }
+
+    // Whether some values of the unknown variables make root hold: false only where it is false
+    // whatever they are.
+    bool may_hold(expr_id root, const values& now, const values& next) {
+        for (const expr_id id : post_order(root)) memo_[id] = compute_partial(e_[id], now, next);
+        return memo_[root] != 0;
+    }
 
 private:
+    std::int64_t compute_partial(const expr_node& n, const values& now, const values& next) const {
+        if (n.op == expr_op::constant || n.op == expr_op::variable) return compute(n, now, next);
+        const std::int64_t a = memo_[n.lhs], b = n.op == expr_op::negation ? 0 : memo_[n.rhs];
+        auto known_true = [](std::int64_t v) { return v != 0 && v != unknown; };
+        switch (n.op) {
+            case expr_op::conjunction:
+                if (a == 0 || b == 0) return 0;
+                break;
+            case expr_op::disjunction:
+                if (known_true(a) || known_true(b)) return 1;
+                break;
+            default: break;
+        }
+        return a == unknown || b == unknown ? unknown : compute(n, now, next);
+    }
+
     std::int64_t compute(const expr_node& n, const values& now, const values& next) const {
         const std::int64_t a = n.op == expr_op::constant || n.op == expr_op::variable ? 0 : memo_[n.lhs];
         const std::int64_t b = n.op == expr_op::constant || n.op == expr_op::variable || n.op == expr_op::negation ? 0 : memo_[n.rhs];
@@ -70,11 +79,35 @@ private:
         return 0;
     }
 
+    // The subformulas of root, each after those it reads; made on first use.
+    const std::vector<expr_id>& post_order(expr_id root) {
+        std::vector<expr_id>& order = order_[root];
+        if (!order.empty()) return order;
+        std::vector<bool>& listed = listed_;  // all false between calls
+        std::vector<std::pair<expr_id, bool>> stack = {{root, false}};
+        while (!stack.empty()) {
+            auto [id, ready] = stack.back();
+            stack.pop_back();
+            if (listed[id]) continue;
+            const expr_node& n = e_[id];
+            const bool leaf = n.op == expr_op::constant || n.op == expr_op::variable;
+            if (!leaf && !ready) {
+                stack.push_back({id, true});
+                stack.push_back({n.lhs, false});
+                if (n.op != expr_op::negation) stack.push_back({n.rhs, false});
+                continue;
+            }
+            listed[id] = true;
+            order.push_back(id);
+        }
+        for (const expr_id id : order) listed[id] = false;
+        return order;
+    }
+
     const expr_store& e_;
     std::vector<std::int64_t> memo_;
-    std::vector<std::uint32_t> stamp_;
-    std::uint32_t epoch_ = 0;
-    std::vector<std::pair<expr_id, bool>> stack_;  // reused: evaluation is the verifier's inner loop
+    std::vector<std::vector<expr_id>> order_;  // per formula evaluated: post_order()
+    std::vector<bool> listed_;
 };
 
 // The variables a formula reads: current values in `now`, next values in `next`.
@@ -126,37 +159,36 @@ public:
 
     // Calls f(next) for every valuation of `vars`, as next values (or current ones when
     // `current`), that makes every conjunct of `sec` hold; the other variables keep their
-    // values in `now` and `next`.
+    // values in `now` and `next`. Those valuations depend only on the other variables the
+    // section reads, so they are enumerated once per valuation of those: in a strategy most
+    // nodes agree on them (cinderella_stepmother: ENV_TRANS reads no current value at all).
     void enumerate(section sec, const std::vector<std::uint32_t>& vars, bool current, const values& now, const values& next,
                    const std::function<void(const values&)>& f) {
-        // Conjunct k is tested as soon as the last of `vars` it reads is assigned.
-        std::vector<std::vector<expr_id>> due(vars.size() + 1);
-        for (const conjunct& c : s_[sec]) {
-            const std::set<std::uint32_t>& r = current ? reads_.at(c.formula).now : reads_.at(c.formula).next;
-            std::size_t last = 0;
-            for (std::size_t k = 0; k < vars.size(); ++k)
-                if (r.count(vars[k])) last = k + 1;
-            due[last].push_back(c.formula);
-        }
+        auto [it, fresh] = memos_.try_emplace({sec, current, vars});
+        memo& m = it->second;
+        if (fresh) m.depends_on = reads_besides(sec, vars, current);
+        values key;
+        for (std::uint32_t v : m.depends_on.now) key.push_back(now[v]);
+        for (std::uint32_t v : m.depends_on.next) key.push_back(next[v]);
+        auto [found, unseen] = m.found.try_emplace(std::move(key));
+        valuations& found_here = found->second;
+        if (unseen)
+            enumerate_afresh(sec, vars, current, now, next, [&](const values& a) {
+                ++found_here.count;
+                for (std::uint32_t v : vars) found_here.values_of_vars.push_back(a[v]);
+            });
         values a = current ? now : next;
-        auto test = [&](std::size_t k) {
-            for (expr_id f2 : due[k])
-                if (!eval_.holds(f2, current ? a : now, current ? next : a)) return false;
-            return true;
-        };
-        auto assign = [&](auto& self, std::size_t k) -> void {
-            if (k == vars.size()) {
-                f(a);
-                return;
-            }
-            const variable& v = s_.variables[vars[k]];
-            for (std::int64_t x = v.low; x <= v.high; ++x) {
-                a[vars[k]] = x;
-                if (test(k + 1)) self(self, k + 1);
-            }
-            a[vars[k]] = v.low;
-        };
-        if (test(0)) assign(assign, 0);
+        for (std::size_t i = 0; i < found_here.count; ++i) {
+            for (std::size_t k = 0; k < vars.size(); ++k) a[vars[k]] = found_here.values_of_vars[i * vars.size() + k];
+            f(a);
+        }
+    }
+
+    // The projection of `a` onto `vars`.
+    static values project(const values& a, const std::vector<std::uint32_t>& vars) {
+        values part;
+        for (std::uint32_t v : vars) part.push_back(a[v]);
+        return part;
     }
 
     bool same(const values& a, const values& b, const std::vector<std::uint32_t>& vars) const {
@@ -180,10 +212,70 @@ public:
     }
 
 private:
+    // The variables other than `vars` (on the side `current` says) that the section reads.
+    reads reads_besides(section sec, const std::vector<std::uint32_t>& vars, bool current) const {
+        reads r;
+        for (const conjunct& c : s_[sec]) {
+            r.now.insert(reads_.at(c.formula).now.begin(), reads_.at(c.formula).now.end());
+            r.next.insert(reads_.at(c.formula).next.begin(), reads_.at(c.formula).next.end());
+        }
+        for (std::uint32_t v : vars) (current ? r.now : r.next).erase(v);
+        return r;
+    }
+
+    // What enumerate() does, without the memo. Each conjunct that reads a variable of `vars` is
+    // tested after each of them is assigned, the others unknown, and the branch is cut where it
+    // is false whatever they are. They are assigned last declared first: slugsin declares an
+    // integer's bits from the least significant, and comparisons of such integers are settled by
+    // the most significant bits (moving_obstacle 16x16_3glitches: 40 s in declaration order, 21 s
+    // so, for a strategy of 157 582 nodes).
+    void enumerate_afresh(section sec, const std::vector<std::uint32_t>& declared, bool current, const values& now,
+                          const values& next, const std::function<void(const values&)>& f) {
+        const std::vector<std::uint32_t> vars(declared.rbegin(), declared.rend());
+        std::vector<std::vector<expr_id>> tests(vars.size() + 1);  // after k of vars are assigned
+        for (const conjunct& c : s_[sec]) {
+            const std::set<std::uint32_t>& r = current ? reads_.at(c.formula).now : reads_.at(c.formula).next;
+            bool reads_vars = false;
+            for (std::size_t k = 0; k < vars.size(); ++k)
+                if (r.count(vars[k])) tests[k + 1].push_back(c.formula), reads_vars = true;
+            if (!reads_vars) tests[0].push_back(c.formula);
+        }
+        values a = current ? now : next;
+        for (std::uint32_t v : vars) a[v] = unknown;
+        auto test = [&](std::size_t k) {
+            for (expr_id f2 : tests[k])
+                if (!eval_.may_hold(f2, current ? a : now, current ? next : a)) return false;
+            return true;
+        };
+        auto assign = [&](auto& self, std::size_t k) -> void {
+            if (k == vars.size()) {
+                f(a);
+                return;
+            }
+            const variable& v = s_.variables[vars[k]];
+            for (std::int64_t x = v.low; x <= v.high; ++x) {
+                a[vars[k]] = x;
+                if (test(k + 1)) self(self, k + 1);
+            }
+            a[vars[k]] = unknown;
+        };
+        if (test(0)) assign(assign, 0);
+    }
+
+    struct valuations {
+        std::size_t count = 0;
+        values values_of_vars;  // one valuation after another
+    };
+    struct memo {
+        reads depends_on;                             // what the valuations depend on
+        std::map<values, valuations> found;  // by the values of those
+    };
+
     const spec& s_;
     evaluator eval_;
     std::vector<std::uint32_t> inputs_, outputs_;
     std::map<expr_id, reads> reads_;
+    std::map<std::tuple<section, bool, std::vector<std::uint32_t>>, memo> memos_;
 };
 
 verdict wrong(std::string reason, std::optional<std::uint32_t> node = std::nullopt) {
@@ -259,12 +351,12 @@ verdict verify(const spec& s, const strategy& m, init_mode mode) {
             if (!c.all_hold(section::env_trans, v, next)) return wrong("the step to node " + std::to_string(t) + " violates ENV_TRANS", n);
             if (!c.all_hold(section::sys_trans, v, next)) return wrong("the step to node " + std::to_string(t) + " violates SYS_TRANS", n);
         }
+        std::set<values> answered;
+        for (std::uint32_t t : m.nodes[n].successors) answered.insert(checker::project(m.nodes[t].values, c.inputs()));
         std::optional<verdict> missing;
         c.enumerate(section::env_trans, c.inputs(), false, v, v, [&](const values& x) {
-            if (missing) return;
-            const bool answered = std::any_of(m.nodes[n].successors.begin(), m.nodes[n].successors.end(),
-                                              [&](std::uint32_t t) { return c.same(m.nodes[t].values, x, c.inputs()); });
-            if (!answered) missing = wrong("no successor answers the legal input " + c.show(x, c.inputs()), n);
+            if (!missing && !answered.count(checker::project(x, c.inputs())))
+                missing = wrong("no successor answers the legal input " + c.show(x, c.inputs()), n);
         });
         if (missing) return *missing;
     }
@@ -344,11 +436,11 @@ verdict verify(const spec& s, const counterstrategy& m, init_mode mode) {
             if (!c.all_hold(section::sys_trans, node.values, m.nodes[t].values))
                 return wrong("the reply of node " + std::to_string(t) + " violates SYS_TRANS", n);
         }
+        std::set<values> replies;
+        for (std::uint32_t t : node.successors) replies.insert(m.nodes[t].values);
         std::optional<verdict> missing;
         c.enumerate(section::sys_trans, c.outputs(), false, node.values, x, [&](const values& xy) {
-            if (!missing && std::none_of(node.successors.begin(), node.successors.end(),
-                                         [&](std::uint32_t t) { return m.nodes[t].values == xy; }))
-                missing = wrong("the legal reply " + c.show(xy, c.outputs()) + " is missing", n);
+            if (!missing && !replies.count(xy)) missing = wrong("the legal reply " + c.show(xy, c.outputs()) + " is missing", n);
         });
         if (missing) return *missing;
     }

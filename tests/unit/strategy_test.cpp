@@ -109,7 +109,9 @@ void check_mutations(const spec& s, const counterstrategy& m, init_mode mode, re
 TEST_CASE("random specs: machines verify, broken machines do not", "[strategy][random]") {
     std::size_t strategies = 0, counterstrategies = 0;
     rejections strategy_rejections, counter_rejections;
-    for (std::uint64_t seed = 1; seed <= 1500; ++seed) {
+    const std::uint64_t first_seed = test::seed_setting("GR1X_RANDOM_FIRST_SEED", 1);
+    const std::uint64_t seed_count = test::seed_setting("GR1X_RANDOM_SEEDS", 1500);
+    for (std::uint64_t seed = first_seed; seed < first_seed + seed_count; ++seed) {
         const test::random_spec r = test::make_random_spec(seed);
         const spec s = parse_ok(r.text, r.format);
         for (init_mode mode : {init_mode::ae, init_mode::all}) {
@@ -129,14 +131,17 @@ TEST_CASE("random specs: machines verify, broken machines do not", "[strategy][r
                 check(extract_counterstrategy(s, x.g, x.r, mode), counter_rejections, counterstrategies);
         }
     }
-    // Both kinds must be well represented for the test to mean something.
-    CHECK(strategies > 800);
-    CHECK(counterstrategies > 800);
-    CHECK(strategy_rejections.dropped_successor > 50);
-    CHECK(strategy_rejections.missing_initial > 20);
-    CHECK(strategy_rejections.flipped_output > 20);
-    CHECK(counter_rejections.dropped_successor > 20);
-    CHECK(counter_rejections.missing_initial > 50);
+    // Both kinds must be well represented for the test to mean something: at least these
+    // shares of 1500 seeds.
+    if (seed_count < 1500) return;
+    auto often = [&](std::size_t count, std::uint64_t per_1500) { return count * 1500 > per_1500 * seed_count; };
+    CHECK(often(strategies, 800));
+    CHECK(often(counterstrategies, 800));
+    CHECK(often(strategy_rejections.dropped_successor, 50));
+    CHECK(often(strategy_rejections.missing_initial, 20));
+    CHECK(often(strategy_rejections.flipped_output, 20));
+    CHECK(often(counter_rejections.dropped_successor, 20));
+    CHECK(often(counter_rejections.missing_initial, 50));
 }
 
 TEST_CASE("machines stop with limit_error once they would not fit the memory limit", "[strategy]") {
