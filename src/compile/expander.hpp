@@ -166,14 +166,14 @@ public:
             c_.load(slots_, s, 0, c_.inputs);
             c_.load(slots_, s, 0, c_.outputs);
             goals_.start_state();
+            if (!templates_on_) retry_templates();  // counting the last state's moves, still in moves_
             moves_.clear();
             c_.env_trans->prepare(*env_ws_, slots_);
-            c_.env_trans->solve(*env_ws_, slots_, moves_);
             c_.sys_trans->prepare(*sys_ws_, slots_);
-            if (!templates_on_) retry_templates();
             if (templates_on_) restart_stale_templates();
-            const std::uint32_t choices = static_cast<std::uint32_t>(moves_.size() / w);
             if (c_.sys_trans->unsolvable(*sys_ws_)) {
+                c_.env_trans->solve(*env_ws_, slots_, moves_);
+                const std::uint32_t choices = static_cast<std::uint32_t>(moves_.size() / w);
                 // SYS_TRANS is false on the state itself: no move has a reply (networks.slugsin:
                 // 31 352 of 31 874 choices), and nothing reads a move's values. One choice
                 // without replies stands for them all: the merge would list the state's one
@@ -199,14 +199,22 @@ public:
             const bool load_moves = replies_per_move || !goals_per_move_.empty();
             const bool classed = templates_on_;  // then state_class_ is this state's
             if (classed) note_state_class();
+            const bool listed = classed && use_class_lists();  // then class_moves_key_ is this state's
+            if (listed && replay_moves_of_class(e)) continue;
+            c_.env_trans->solve(*env_ws_, slots_, moves_);
+            const std::uint32_t choices = static_cast<std::uint32_t>(moves_.size() / w);
             bool specialized = false;  // SYS_TRANS to this state's moves
+            class_moves_.clear();
+            bool all_copyable = listed;  // whether class_moves_ will hold what every move got
             e.choice_counts.push_back(choices);
             for (std::size_t m = 0; m < moves_.size(); m += w) {
                 const std::span<const std::uint64_t> x(moves_.data() + m, w);
                 const bool looked_up = classed && templates_on_;  // then move_key_ is this move's
+                all_copyable &= looked_up;
                 if (looked_up) {
                     if (const std::optional<std::uint32_t> known = template_of_move(x)) {
                         e.choice_templates.push_back(*known);
+                        class_moves_.push_back(*known);
                         if (!copies_template(*known)) e.reply_counts.push_back(0);  // a move without replies
                         continue;
                     }
@@ -222,7 +230,12 @@ public:
                     specialized = true;
                 }
                 const std::uint32_t t = solvable_ && templates_on_ ? reply_template(x) : no_template;
-                if (looked_up && (t != no_template || !solvable_)) remember_move(t);
+                if (looked_up && (t != no_template || !solvable_)) {
+                    remember_move(t);
+                    class_moves_.push_back(t == no_template ? t : t | 1);
+                } else {
+                    all_copyable = false;
+                }
                 e.choice_templates.push_back(t);
                 if (copies_template(t)) {
                     if (load_moves) c_.forget(slots_, c_.n, c_.inputs);
@@ -242,6 +255,7 @@ public:
                 }
                 if (load_moves) c_.forget(slots_, c_.n, c_.inputs);
             }
+            if (all_copyable) remember_moves_of_class();
         }
     }
 
@@ -265,7 +279,7 @@ private:
         }
         key_.insert(key_.end(), sys_ws_->active.begin(), sys_ws_->active.end());
         const auto* known = templates_.find(key_);
-        note_template_lookup(known != nullptr);
+        note_template_lookups(1, known != nullptr);
         if (known) {
             return 2 * static_cast<std::uint32_t>((*known)[0]) + 1;
         }
@@ -296,6 +310,55 @@ private:
         state_class_ = static_cast<std::uint32_t>(id);
     }
 
+    // A state's moves are determined by the residuals of ENV_TRANS on it, and each move's
+    // template by the state's class and the move: states that agree on both make the same
+    // moves with the same templates. The second of them copies the first one's list, sparing
+    // enumerating the moves and looking each up (cinderella_stepmother n5c3_13_by_9: 23 457
+    // states on the fly, 47 M moves, 344 such lists).
+    void make_class_moves_key() {
+        class_moves_key_.assign({state_class_, env_ws_->early_false});
+        class_moves_key_.insert(class_moves_key_.end(), env_ws_->early_active.begin(), env_ws_->early_active.end());
+        class_moves_key_.push_back(no_template);
+        class_moves_key_.insert(class_moves_key_.end(), env_ws_->late_partial.begin(), env_ws_->late_partial.end());
+    }
+
+    // Lists of a class's moves pay only where states repeat: they stay on while at least one
+    // state in min_list_hit_share finds one, counted every list_trial states (each state of
+    // moving_obstacle 16x16_3glitches has its own: 1.43 -> 1.85 s with them always on), and are
+    // tried again after twice as many states as the last time.
+    bool use_class_lists() {
+        if (lists_on_) return true;
+        if (++states_without_lists_ < list_retry_after_) return false;
+        lists_on_ = true;
+        states_without_lists_ = 0;
+        list_retry_after_ *= 2;
+        return true;
+    }
+
+    // Lists the state's moves as an earlier state's of the same class and ENV_TRANS residuals,
+    // if there was one.
+    bool replay_moves_of_class(expansion& e) {
+        make_class_moves_key();
+        const auto* known = moves_by_class_.find(class_moves_key_);
+        list_hits_ += known != nullptr;
+        if (++list_lookups_ % list_trial == 0) lists_on_ = list_hits_ * min_list_hit_share >= list_lookups_;
+        if (!known) return false;
+        e.choice_counts.push_back(static_cast<std::uint32_t>(known->size()));
+        for (const std::uint64_t t : *known) {
+            e.choice_templates.push_back(static_cast<std::uint32_t>(t));
+            if (t == no_template) e.reply_counts.push_back(0);  // a move without replies
+        }
+        note_template_lookups(known->size(), known->size());
+        return true;
+    }
+
+    // Stores class_moves_, what each move of the state got, for the next state of its class
+    // and ENV_TRANS residuals (class_moves_key_, made by replay_moves_of_class).
+    void remember_moves_of_class() {
+        class_words_.assign(class_moves_.begin(), class_moves_.end());
+        moves_by_class_.insert(class_moves_key_, class_words_);
+    }
+
     // The move's key, in move_key_: its class and all its values (those the states leave out
     // included, which SYS_TRANS and the step goals may read).
     void make_move_key(std::span<const std::uint64_t> x) {
@@ -314,14 +377,16 @@ private:
         make_move_key(x);
         const std::uint32_t known = templates_by_move_.find(move_key_);
         if (known == detail::id_by_key::absent) return std::nullopt;
-        note_template_lookup(true);
+        note_template_lookups(1, 1);
         return known == no_replies ? no_template : 2 * known + 1;
     }
 
-    // Counts one move's lookup, by either key.
-    void note_template_lookup(bool hit) {
-        template_hits_ += hit;
-        if (++template_lookups_ % template_trial == 0) templates_on_ = template_hits_ * min_hit_share >= template_lookups_;
+    // Counts moves' lookups, by any key.
+    void note_template_lookups(std::uint64_t lookups, std::uint64_t hits) {
+        const bool trial_ends = (template_lookups_ + lookups) / template_trial != template_lookups_ / template_trial;
+        template_lookups_ += lookups;
+        template_hits_ += hits;
+        if (trial_ends) templates_on_ = template_hits_ * min_hit_share >= template_lookups_;
     }
 
     // Remembers the template t of the move template_of_move() did not find, or that it has no
@@ -330,7 +395,8 @@ private:
         templates_by_move_.insert(move_key_, t == no_template ? no_replies : t / 2);
     }
 
-    // Called at the start of a state while templates are off.
+    // Called at the start of a state while templates are off, before the state's moves replace
+    // the last state's.
     void retry_templates() {
         if (!reuse_replies_ || (skipped_choices_ += moves_.size() / c_.layout.words) < retry_after_) return;
         templates_on_ = true;
@@ -342,12 +408,15 @@ private:
     // then, and when there are many.
     void restart_stale_templates() {
         if (templates_by_move_.size() >= bounds_.moves) templates_by_move_.clear();
+        if (moves_by_class_.words() >= bounds_.moves || env_ws_->trims != seen_env_trims_) moves_by_class_.clear();
+        seen_env_trims_ = env_ws_->trims;
         if (sys_ws_->trims == seen_trims_ && goals_.resets() == seen_resets_ && next_template_ < bounds_.templates) return;
         templates_.clear();
         next_template_ = 0;
         classes_.clear();
         next_class_ = 0;
         templates_by_move_.clear();
+        moves_by_class_.clear();
         seen_trims_ = sys_ws_->trims;
         seen_resets_ = goals_.resets();
     }
@@ -379,6 +448,8 @@ private:
     static constexpr std::uint32_t no_replies = detail::id_by_key::absent - 1;  // in templates_by_move_
     static constexpr std::uint64_t template_trial = 512;
     static constexpr std::uint64_t min_hit_share = 16;
+    static constexpr std::uint64_t list_trial = 1024;
+    static constexpr std::uint64_t min_list_hit_share = 8;
 
     std::uint32_t index_;
     const compiled_spec& c_;
@@ -394,12 +465,16 @@ private:
     bool reuse_replies_, templates_on_;
     template_bounds bounds_;
     std::uint64_t skipped_choices_ = 0, retry_after_ = 4096;  // while templates are off
+    bool lists_on_ = true;
+    std::uint64_t list_lookups_ = 0, list_hits_ = 0, states_without_lists_ = 0, list_retry_after_ = 4096;
     detail::words_by_ids templates_;          // the template id by key_
     detail::words_by_ids classes_;            // a state's class by its residuals
     detail::id_by_key templates_by_move_;     // the template id by class and move
-    std::vector<std::uint32_t> key_, move_key_;
+    detail::words_by_ids moves_by_class_;     // what each move got, by class and ENV_TRANS residuals
+    std::vector<std::uint32_t> key_, move_key_, class_moves_key_, class_moves_;
+    std::vector<std::uint64_t> class_words_;
     std::uint32_t state_class_ = 0;
-    std::uint64_t next_template_ = 0, next_class_ = 0, seen_trims_ = 0, seen_resets_ = 0, template_lookups_ = 0, template_hits_ = 0;
+    std::uint64_t next_template_ = 0, next_class_ = 0, seen_trims_ = 0, seen_env_trims_ = 0, seen_resets_ = 0, template_lookups_ = 0, template_hits_ = 0;
 };
 
 /// Adds the initial states to `out`, grouped for the `ae` semantics (see initial_states), each

@@ -295,6 +295,26 @@ y' = x' + 1
     require_same_with_templates(s, a);
 }
 
+TEST_CASE("states of one class but with other moves do not copy its list of moves", "[compile]") {
+    // SYS_TRANS reads only y, so the states with the same y are of one class, and the second of
+    // them could copy the first one's templates move by move; but x decides which moves there
+    // are. A list of a class's moves keyed by the class alone would give a state the moves of
+    // another. The seven states with y = 0 after the first make their moves from such lists.
+    const spec s = gr1x::test::parse_ok(R"([INPUT]
+x:0...7
+[OUTPUT]
+y:0...3
+[ENV_TRANS]
+x' <= x
+[SYS_TRANS]
+y' != y
+)",
+                                        input_format::structuredslugs);
+    const game a = compile_without_templates(s);
+    REQUIRE(a.num_choice_edges() == 4 * (1 + 2 + 3 + 4 + 5 + 6 + 7 + 8));
+    require_same_with_templates(s, a);
+}
+
 TEST_CASE("moves that differ only in inputs the states leave out keep their own replies", "[compile]") {
     // Nothing reads z's current value, so the states leave z out, but SYS_TRANS reads z': the
     // moves of a state that differ only in z' have different replies. A reply template keyed by
