@@ -44,17 +44,16 @@ void require_same_game(const game& a, const game& b) {
 }
 
 // The game of `s` with every reply enumerated, on one thread.
-game compile_without_templates(const spec& s) {
-    compile_options enumerated;
+game compile_without_templates(const spec& s, compile_options enumerated = {}) {
     enumerated.threads = 1;
     enumerated.reuse_replies = false;
     return compile(s, enumerated);
 }
 
 // Requires the games of `s` that copy replies, on one thread and on all, to be `a`.
-void require_same_with_templates(const spec& s, const game& a) {
+void require_same_with_templates(const spec& s, const game& a, const compile_options& base = {}) {
     for (unsigned threads : {1U, 0U}) {
-        compile_options copied;
+        compile_options copied = base;
         copied.threads = threads;
         copied.serial_below_edges = 0;
         require_same_game(a, compile(s, copied));
@@ -299,20 +298,23 @@ TEST_CASE("states of one class but with other moves do not copy its list of move
     // SYS_TRANS reads only y, so the states with the same y are of one class, and the second of
     // them could copy the first one's templates move by move; but x decides which moves there
     // are. A list of a class's moves keyed by the class alone would give a state the moves of
-    // another. The seven states with y = 0 after the first make their moves from such lists.
+    // another. Nothing reads z, kept in the states here: the states that differ only in z have
+    // the same class and moves, and the second of each pair copies the first one's list.
     const spec s = gr1x::test::parse_ok(R"([INPUT]
 x:0...7
 [OUTPUT]
 y:0...3
+z
 [ENV_TRANS]
 x' <= x
 [SYS_TRANS]
 y' != y
 )",
                                         input_format::structuredslugs);
-    const game a = compile_without_templates(s);
-    REQUIRE(a.num_choice_edges() == 4 * (1 + 2 + 3 + 4 + 5 + 6 + 7 + 8));
-    require_same_with_templates(s, a);
+    const game a = compile_without_templates(s, every_variable());
+    REQUIRE(a.num_states() == 8 * 4 * 2);
+    REQUIRE(a.num_choice_edges() == 4 * 2 * (1 + 2 + 3 + 4 + 5 + 6 + 7 + 8));
+    require_same_with_templates(s, a, every_variable());
 }
 
 TEST_CASE("moves that differ only in inputs the states leave out keep their own replies", "[compile]") {
