@@ -431,27 +431,9 @@ private:
     std::chrono::steady_clock::time_point last_progress_ = std::chrono::steady_clock::now();
 };
 
-}  // namespace
-
-std::optional<on_the_fly_result> solve_on_the_fly(const spec& s, const on_the_fly_options& options) {
-    if (options.want_strategy && options.want_counterstrategy && options.compile.drop_unread_variables) {
-        // Only a strategy needs every variable in the states (a counterstrategy steps full
-        // valuations itself), and keeping them can cost much more (cinderella_stepmother
-        // n5c3_12_by_9: 0.77 s against 19.9 s): explore as check does, and again, whole, only
-        // when the spec turns out realizable.
-        on_the_fly_options verdict_first = options;
-        verdict_first.want_strategy = false;
-        std::optional<on_the_fly_result> r = solve_on_the_fly(s, verdict_first);
-        if (!r || !r->realizable) return r;
-        on_the_fly_options strategy_only = options;
-        strategy_only.want_counterstrategy = false;
-        return solve_on_the_fly(s, strategy_only);
-    }
-    compile_options compile = options.compile;
-    if (options.want_strategy) compile.drop_unread_variables = false;
-    const detail::compiled_spec c(s, compile.drop_unread_variables);
-    if (!only_true_guarantees(c)) return std::nullopt;
-    successors succ(c, compile);
+// One exploration of c (options.compile.drop_unread_variables is c's).
+on_the_fly_result explore(const detail::compiled_spec& c, const spec& s, const on_the_fly_options& options) {
+    successors succ(c, options.compile);
     local_safety solver(succ, options);
     on_the_fly_result r;
     r.realizable = solver.run();
@@ -466,6 +448,27 @@ std::optional<on_the_fly_result> solve_on_the_fly(const spec& s, const on_the_fl
     if (options.want_strategy && r.realizable) r.machine = solver.machine(s);
     if (options.want_counterstrategy && !r.realizable) r.counter = solver.counter_machine(s);
     return r;
+}
+
+}  // namespace
+
+std::optional<on_the_fly_result> solve_on_the_fly(const spec& s, const on_the_fly_options& options) {
+    const detail::compiled_spec c(s, options.compile.drop_unread_variables);
+    if (!only_true_guarantees(c)) return std::nullopt;
+    if (!options.want_strategy || !c.drops_variables()) return explore(c, s, options);
+    // Only a strategy needs every variable in the states (a counterstrategy steps full
+    // valuations itself), and keeping them can cost much more: explore as check does, and
+    // again, whole, only when the spec turns out realizable (cinderella_stepmother
+    // n5c3_12_by_9: 0.77 s against 19.9 s for a counterstrategy; n6c3_10_by_6, unrealizable,
+    // 2.1 s against 47 s for synth's verdict).
+    on_the_fly_options verdict_first = options;
+    verdict_first.want_strategy = false;
+    on_the_fly_result r = explore(c, s, verdict_first);
+    if (!r.realizable) return r;
+    on_the_fly_options strategy_only = options;
+    strategy_only.want_counterstrategy = false;
+    strategy_only.compile.drop_unread_variables = false;
+    return explore(detail::compiled_spec(s, false), s, strategy_only);
 }
 
 }  // namespace gr1x

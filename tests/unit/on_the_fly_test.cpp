@@ -75,6 +75,25 @@ TEST_CASE("on the fly: moves with the same replies share a choice", "[on_the_fly
     CHECK_FALSE(lost->realizable);
 }
 
+TEST_CASE("on the fly: a strategy keeps every variable only once the spec is known realizable", "[on_the_fly]") {
+    // Nothing reads x, so checking leaves it out of the states; a strategy's nodes need it.
+    const std::string base = "[INPUT]\ne\nx:0...9\n[OUTPUT]\ny\n[SYS_TRANS]\ne' -> y'\n";
+    const spec stuck = parsed(base + "e' -> !y'\n");
+    const auto checked = solve_on_the_fly(stuck);
+    const auto whole = solve_on_the_fly(stuck, {.compile = {.drop_unread_variables = false}});
+    const auto wanted = solve_on_the_fly(stuck, {.want_strategy = true});
+    REQUIRE((checked && whole && wanted));
+    CHECK_FALSE(wanted->realizable);
+    CHECK(wanted->states == checked->states);
+    CHECK(checked->states < whole->states);
+    const spec fine = parsed(base);
+    const auto strategy = solve_on_the_fly(fine, {.want_strategy = true});
+    REQUIRE(strategy);
+    REQUIRE(strategy->realizable);
+    CHECK(strategy->machine.nodes.front().values.size() == 3);
+    CHECK(verify(fine, strategy->machine, init_mode::ae).correct);
+}
+
 TEST_CASE("on the fly: the state limit", "[on_the_fly]") {
     // Staying is forbidden, so the system must walk the whole ring of 100 values.
     const spec s = parsed("[OUTPUT]\nx:0...99\n[SYS_INIT]\nx = 0\n[SYS_TRANS]\nx < 99 -> x' = x + 1\nx = 99 -> x' = 0\n");
