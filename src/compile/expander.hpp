@@ -213,9 +213,8 @@ public:
                 all_copyable &= looked_up;
                 if (looked_up) {
                     if (const std::optional<std::uint32_t> known = template_of_move(x)) {
-                        e.choice_templates.push_back(*known);
+                        add_known_move(e, *known);
                         class_moves_.push_back(*known);
-                        if (!copies_template(*known)) e.reply_counts.push_back(0);  // a move without replies
                         continue;
                     }
                 }
@@ -344,20 +343,21 @@ private:
         if (++list_lookups_ % list_trial == 0) lists_on_ = list_hits_ * min_list_hit_share >= list_lookups_;
         if (!known) return false;
         e.choice_counts.push_back(static_cast<std::uint32_t>(known->size()));
-        for (const std::uint64_t t : *known) {
-            e.choice_templates.push_back(static_cast<std::uint32_t>(t));
-            if (t == no_template) e.reply_counts.push_back(0);  // a move without replies
-        }
+        for (const std::uint64_t t : *known) add_known_move(e, static_cast<std::uint32_t>(t));
         note_template_lookups(known->size(), known->size());
         return true;
     }
 
+    // Adds a move whose template is known: a copy of one, or no_template for a move without
+    // replies.
+    static void add_known_move(expansion& e, std::uint32_t t) {
+        e.choice_templates.push_back(t);
+        if (!copies_template(t)) e.reply_counts.push_back(0);
+    }
+
     // Stores class_moves_, what each move of the state got, for the next state of its class
     // and ENV_TRANS residuals (class_moves_key_, made by replay_moves_of_class).
-    void remember_moves_of_class() {
-        class_words_.assign(class_moves_.begin(), class_moves_.end());
-        moves_by_class_.insert(class_moves_key_, class_words_);
-    }
+    void remember_moves_of_class() { moves_by_class_.insert(class_moves_key_, class_moves_); }
 
     // The move's key, in move_key_: its class and all its values (those the states leave out
     // included, which SYS_TRANS and the step goals may read).
@@ -471,8 +471,8 @@ private:
     detail::words_by_ids classes_;            // a state's class by its residuals
     detail::id_by_key templates_by_move_;     // the template id by class and move
     detail::words_by_ids moves_by_class_;     // what each move got, by class and ENV_TRANS residuals
-    std::vector<std::uint32_t> key_, move_key_, class_moves_key_, class_moves_;
-    std::vector<std::uint64_t> class_words_;
+    std::vector<std::uint32_t> key_, move_key_, class_moves_key_;
+    std::vector<std::uint64_t> class_moves_;  // what each move of the state got, as moves_by_class_ keeps it
     std::uint32_t state_class_ = 0;
     std::uint64_t next_template_ = 0, next_class_ = 0, seen_trims_ = 0, seen_env_trims_ = 0, seen_resets_ = 0, template_lookups_ = 0, template_hits_ = 0;
 };
