@@ -36,7 +36,7 @@ public:
         const std::uint64_t h = hash_state(state);
         const std::uint64_t tag = h & ~std::uint64_t{0xffffffff};
         const std::size_t mask = slots_.size() - 1;
-        for (std::size_t i = h & mask;; i = (i + 1) & mask) {
+        for (std::size_t i = home(tag);; i = (i + 1) & mask) {
             const std::uint64_t slot = slots_[i];
             if (slot == 0) return absent;
             const std::uint32_t id = static_cast<std::uint32_t>(slot) - 1;
@@ -50,14 +50,14 @@ public:
     static constexpr std::size_t prefetch_distance = 8;
 
     /// Starts loading the slot where a state with hash `h` would be found.
-    void prefetch(std::uint64_t h) const { __builtin_prefetch(&slots_[h & (slots_.size() - 1)]); }
+    void prefetch(std::uint64_t h) const { __builtin_prefetch(&slots_[home(h)]); }
 
     /// The id of `state`, whose hash_state() is `h`, adding it when new.
     std::uint32_t insert(std::span<const std::uint64_t> state, std::uint64_t h) {
         if (2 * (std::uint64_t{count_} + 1) > slots_.size()) grow();
         const std::uint64_t tag = h & ~std::uint64_t{0xffffffff};
         const std::size_t mask = slots_.size() - 1;
-        for (std::size_t i = h & mask;; i = (i + 1) & mask) {
+        for (std::size_t i = home(tag);; i = (i + 1) & mask) {
             const std::uint64_t slot = slots_[i];
             if (slot == 0) {
                 slots_[i] = tag | (std::uint64_t{count_} + 1);
@@ -92,14 +92,18 @@ private:
         return words_ == 1 ? *a == *b : std::memcmp(a, b, words_ * sizeof(std::uint64_t)) == 0;
     }
 
+    // A slot holds its state's tag, the hash's high half, which also picks the home slot:
+    // growing then reads no state. Past 2^32 slots the high slots go unused, and probing still
+    // finds every state.
+    std::size_t home(std::uint64_t tag) const { return (tag >> 32) & (slots_.size() - 1); }
+
     void grow() {
         std::vector<std::uint64_t> old(slots_.size() * 2, 0);
         old.swap(slots_);
         const std::size_t mask = slots_.size() - 1;
         for (std::uint64_t slot : old) {
             if (slot == 0) continue;
-            const std::uint32_t id = static_cast<std::uint32_t>(slot) - 1;
-            std::size_t i = hash_state({states_.data() + std::size_t{id} * words_, words_}) & mask;
+            std::size_t i = home(slot);
             while (slots_[i] != 0) i = (i + 1) & mask;
             slots_[i] = slot;
         }
