@@ -36,7 +36,7 @@ public:
         const std::optional<option> parser_option = compile_option("parser");
         const std::string parser = parser_option ? parser_option->value : "structured";
         const text_header* spec_text = text_.find("", "Spec");
-        if (!spec_text) error({file_, 0, 0}, "the file has no 'Spec:' header, so it holds no specification");
+        if (!spec_text) error({file_, 1, 1}, "the file has no 'Spec:' header, so it holds no specification");
         if (parser == "slurp")
             error(parser_option->where, "this spec is written for LTLMoP's SLURP natural-language parser ('parser: slurp'), "
                                         "which is not public; gr1x reads 'parser: structured' and 'parser: ltl' specs");
@@ -64,7 +64,7 @@ public:
     }
 
 private:
-    source_location at(const text_header* h) const { return {file_, h ? h->line : 0, 1}; }
+    source_location at(const text_header* h) const { return {file_, h ? h->line : 1, 1}; }
     void error(source_location where, std::string message) { result_.errors.push_back({std::move(where), std::move(message)}); }
 
     // `name, 1` (enabled) or `name, 0` in Sensors and Actions; bare names in Customs.

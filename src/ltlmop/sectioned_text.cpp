@@ -76,7 +76,7 @@ sectioned_text_result read_sectioned_text(std::string_view text, const std::stri
             return {std::nullopt, diagnostic{{file, number, offset + 1}, "data before the first 'Name:' header"}};
         headers.back().data.push_back({number, offset + 1, std::string(data)});
     }
-    if (!any_header) return {std::nullopt, diagnostic{{file, 0, 0}, "no 'Name:' header: this is not an LTLMoP file"}};
+    if (!any_header) return {std::nullopt, diagnostic{{file, 1, 1}, "no 'Name:' header: this is not an LTLMoP file"}};
     for (text_section& s : out.sections)
         for (text_header& h : s.headers)
             while (!h.data.empty() && h.data.back().text.empty()) h.data.pop_back();

@@ -39,7 +39,7 @@ struct sectioned_text {
 };
 
 /// Reads a sectioned text file; the error names the line of data that comes before any header,
-/// or line 0 when the file has no header at all.
+/// or line 1 when the file has no header at all.
 struct sectioned_text_result {
     std::optional<sectioned_text> text;
     std::optional<diagnostic> error;

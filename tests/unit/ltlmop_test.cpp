@@ -196,6 +196,17 @@ TEST_CASE("bad LTLMoP specs fail with the line and the reason", "[ltlmop]") {
         REQUIRE_FALSE(r.spec);
         CHECK(contains(all_messages(r), "SLURP"));
     }
+    SECTION("a file without the headers it needs, at its first line") {
+        const parse_result no_header = parse_temp("no_header", "# nothing here\n", two_rooms());
+        REQUIRE_FALSE(no_header.spec);
+        CHECK(contains(all_messages(no_header), "test.spec:1:1: error: no 'Name:' header"));
+        const parse_result no_spec = parse_temp("no_spec", "RegionFile:\nmap.regions\n", two_rooms());
+        REQUIRE_FALSE(no_spec.spec);
+        CHECK(contains(all_messages(no_spec), "test.spec:1:1: error: the file has no 'Spec:' header"));
+        const parse_result no_map = parse_temp("no_map", "Sensors:\nknock, 1\nSpec:\nVisit left\n", two_rooms());
+        REQUIRE_FALSE(no_map.spec);
+        CHECK(contains(all_messages(no_map), "test.spec:1:1: error: the spec names no region file"));
+    }
     SECTION("a region that touches nothing is a warning, not an error") {
         const parse_result r = parse_temp("island", settings() + "Visit left\n", two_rooms(true));
         INFO(all_messages(r));
