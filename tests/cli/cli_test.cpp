@@ -137,7 +137,7 @@ TEST_CASE("help describes the commands and options", "[cli]") {
     CHECK(top.out.find("Exit codes") != std::string::npos);
     auto check = run_process(gr1x_cli + " check --help");
     CHECK(check.exit_code == 0);
-    for (const char* option : {"--format", "--init", "--threads", "--max-states", "--json", "--output", "--quiet"})
+    for (const char* option : {"--format", "--init", "--threads", "--max-states", "--max-seconds", "--json", "--output", "--quiet"})
         CHECK(check.out.find(option) != std::string::npos);
 }
 
@@ -180,6 +180,26 @@ TEST_CASE("check --max-states stops with exit 3 and says how far it got", "[cli]
     CHECK(r.exit_code == 3);
     CHECK(r.out.empty());
     CHECK(r.err.find("state limit reached: more than 5 states") != std::string::npos);
+}
+
+TEST_CASE("check and synth --max-seconds stop with exit 3, say what was under way and write nothing", "[cli]") {
+    // 2^20 states with 2^20 moves each: minutes of work.
+    const std::string spec = write_temp("slow.structuredslugs", "[INPUT]\nx:0...1023\ny:0...1023\n[ENV_TRANS]\nx' != x | y' != y\n");
+    const std::string out = write_temp("time_limit_result.txt", "before\n");
+    auto check = run_process(gr1x_cli + " check --threads 1 --max-seconds 0.5 -o " + out + " " + spec);
+    CHECK(check.exit_code == 3);
+    CHECK(check.out.empty());
+    CHECK(check.err.find("gr1x: error: time limit reached: more than 0.5 s of wall time (--max-seconds); building the game") == 0);
+    CHECK(read_file(out) == "before\n");
+    auto synth = run_process(gr1x_cli + " synth --on-the-fly --max-seconds 0.5 " + spec);
+    CHECK(synth.exit_code == 3);
+    CHECK(synth.out.empty());
+    CHECK(synth.err.find("(--max-seconds); exploring") != std::string::npos);
+    // A command that ends in time is not affected, and a limit must be a number of seconds.
+    const std::string delivery = specs + "/slugs/delivery.structuredslugs";
+    CHECK(run_process(gr1x_cli + " check --max-seconds 600 " + delivery).exit_code == 10);
+    for (const char* bad : {"-1", "soon", "inf", "1e400"})
+        CHECK(run_process(gr1x_cli + " check --max-seconds " + bad + " " + delivery).exit_code == 2);
 }
 
 TEST_CASE("the memory limit counts the solver's memory beside the game's", "[cli]") {

@@ -81,7 +81,7 @@ int run_analyze(const analyze_command_options& o) {
     const auto start = std::chrono::steady_clock::now();
     const loaded_spec loaded = load_spec(o);
     const analysis a = [&] {
-        progress_line line(!o.quiet);  // gone before the result is written
+        progress_line line(!o.quiet, "analyzing");  // gone before the result is written
         return analyze(loaded.spec, {.init = o.init_mode(loaded.format),
                                      .threads = o.threads,
                                      .cores = !o.no_core,

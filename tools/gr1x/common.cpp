@@ -9,13 +9,17 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <mutex>
 #include <new>
+#include <thread>
 
 namespace gr1x::cli {
 
@@ -27,6 +31,7 @@ void add_spec_options(CLI::App& command, std::string& spec_path, std::string& fo
 
 void common_options::add_to(CLI::App& command, bool json_result) {
     add_game_options(command);
+    add_time_limit(command);
     command.add_flag("--all-variables", all_variables,
                      "keep in the game states also the variables whose current value no transition formula reads "
                      "(a larger game, the same verdict)");
@@ -48,6 +53,19 @@ void common_options::add_game_options(CLI::App& command) {
         ->default_val(0);
 }
 
+void common_options::add_time_limit(CLI::App& command) {
+    command.add_option("--max-seconds", max_seconds,
+                       "stop with exit code 3 once this many seconds of wall time have passed, saying what was under way; 0 = no limit")
+        ->default_val(0)
+        ->check(CLI::Validator(
+            [](const std::string& value) {
+                char* end = nullptr;
+                const double seconds = std::strtod(value.c_str(), &end);
+                return end != value.c_str() && *end == '\0' && std::isfinite(seconds) && seconds >= 0 ? std::string() : "expected a number of seconds, 0 or more";
+            },
+            "", "seconds"));
+}
+
 void common_options::add_on_the_fly(CLI::App& command, const std::string& what) {
     command.add_flag("--on-the-fly", on_the_fly,
                      "for a spec whose system liveness lines are all true (or absent): " + what +
@@ -63,7 +81,59 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+namespace {
+
+// Who ends the run: the command, writing its result, or the time limit's watchdog.
+enum run_end : int { working, writing, timed_out };
+std::atomic<int> run_end_state{working};
+
+// Never destroyed: the watchdog may read them while main() returns.
+std::mutex& work_mutex() {
+    static auto* m = new std::mutex;
+    return *m;
+}
+std::string& work_text() {
+    static auto* t = new std::string;
+    return *t;
+}
+
+// Called before writing a result: after the time limit has struck, nothing is written and the
+// watchdog ends the process.
+void claim_output() {
+    int expected = working;
+    if (run_end_state.compare_exchange_strong(expected, writing) || expected == writing) return;
+    for (;;) std::this_thread::sleep_for(std::chrono::hours(1));
+}
+
+}  // namespace
+
+void note_work(std::string text) {
+    const std::lock_guard lock(work_mutex());
+    work_text() = std::move(text);
+}
+
+void start_time_limit(double seconds) {
+    if (seconds <= 0 || seconds > 1e9) return;  // past 30 years: none, and no overflow of the clock
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    std::thread([deadline, seconds] {
+        std::this_thread::sleep_until(deadline);
+        int expected = working;
+        if (!run_end_state.compare_exchange_strong(expected, timed_out)) return;  // the result is being written
+        std::string doing;
+        {
+            const std::lock_guard lock(work_mutex());
+            doing = work_text();
+        }
+        fmt::print(stderr, "{}gr1x: error: time limit reached: more than {} s of wall time (--max-seconds){}\n",
+                   isatty(STDERR_FILENO) ? "\r\033[K" : "", seconds, doing.empty() ? "" : "; " + doing);
+        std::fflush(stderr);
+        std::_Exit(exit_limit);
+    }).detach();
+}
+
 loaded_spec load_spec(const common_options& o) {
+    start_time_limit(o.max_seconds);
+    note_work("parsing " + o.spec_path);
     const auto start = std::chrono::steady_clock::now();
     std::optional<input_format> format = o.format.empty() ? format_from_path(o.spec_path) : format_from_name(o.format);
     if (!format)
@@ -85,13 +155,16 @@ loaded_spec load_spec(const common_options& o) {
     return {std::move(*parsed.spec), *format, seconds_since(start), std::move(parsed.workspace), parsed.location_variable};
 }
 
-progress_line::progress_line(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)) {}
+progress_line::progress_line(bool enabled, std::string work) : enabled_(enabled && isatty(STDERR_FILENO)) {
+    note_work(std::move(work));
+}
 
 progress_line::~progress_line() {
     if (shown_) std::fputs("\r\033[K", stderr);
 }
 
 void progress_line::show(const std::string& text) {
+    note_work(text);
     if (!enabled_ || seconds_since(start_) < 1.0) return;
     std::fprintf(stderr, "\r\033[Kgr1x: %s", text.c_str());
     std::fflush(stderr);
@@ -118,7 +191,7 @@ compile_options compile_options_of(const common_options& o, progress_line& line,
 
 game build_game(const loaded_spec& s, const common_options& o, double& seconds) {
     const auto start = std::chrono::steady_clock::now();
-    progress_line line(!o.quiet);
+    progress_line line(!o.quiet, "building the game");
     game g = compile(s.spec, compile_options_of(o, line, "building the game: "));
     seconds = seconds_since(start);
     return g;
@@ -127,7 +200,7 @@ game build_game(const loaded_spec& s, const common_options& o, double& seconds) 
 std::optional<on_the_fly_result> explore_safety_spec(const loaded_spec& s, const common_options& o,
                                                      on_the_fly_options options, double& seconds) {
     const auto start = std::chrono::steady_clock::now();
-    progress_line line(!o.quiet);
+    progress_line line(!o.quiet, "exploring");
     options.compile = compile_options_of(o, line, "exploring: ");
     std::optional<on_the_fly_result> r = solve_on_the_fly(s.spec, options);
     seconds = seconds_since(start);
@@ -140,7 +213,7 @@ void say_whole_game_needed(const common_options& o) {
 
 solve_result solve_game(const game& g, const common_options& o, solve_options options, double& seconds) {
     const auto start = std::chrono::steady_clock::now();
-    progress_line line(!o.quiet);
+    progress_line line(!o.quiet, "solving");
     options.threads = o.threads;
     options.max_memory_bytes = o.max_memory_mib << 20;
     options.progress = [&](const solve_progress& p) {
@@ -173,6 +246,7 @@ bool write_all(int fd, const std::string& text) {
 }  // namespace
 
 void write_output(const common_options& o, const std::string& text) {
+    claim_output();
     if (o.output.empty()) {
         std::cout << text << std::flush;
         return;

@@ -38,6 +38,7 @@ struct common_options {
     unsigned threads = 0;
     std::uint64_t max_states = 0;
     std::uint64_t max_memory_mib = 0;
+    double max_seconds = 0;
     bool json = false;
     std::string output;
     bool quiet = false;
@@ -48,6 +49,8 @@ struct common_options {
     void add_to(CLI::App& command, bool json_result);
     /// Adds SPEC, --format, --init, --threads, --max-states and --max-memory only.
     void add_game_options(CLI::App& command);
+    /// Adds --max-seconds.
+    void add_time_limit(CLI::App& command);
     /// Adds --on-the-fly: for a safety spec, `what` comes from solve_on_the_fly.
     void add_on_the_fly(CLI::App& command, const std::string& what);
     /// --init, or the default of the spec's format.
@@ -65,14 +68,24 @@ struct loaded_spec {
 /// Adds SPEC and --format.
 void add_spec_options(CLI::App& command, std::string& spec_path, std::string& format);
 
-/// Parses the spec named on the command line; bad input becomes failure{exit_bad_input}.
+/// Parses the spec named on the command line; bad input becomes failure{exit_bad_input}. Starts
+/// the time limit of --max-seconds first.
 loaded_spec load_spec(const common_options& o);
 
+/// From now on, once `seconds` have passed (0: never), ends the process with exit code 3 and
+/// a message saying what it was doing (note_work), unless write_output has begun writing the
+/// result: a watchdog thread does it, so that the limit holds wherever the work is.
+void start_time_limit(double seconds);
+
+/// Names the work under way, for the message of the time limit.
+void note_work(std::string text);
+
 /// One self-overwriting status line on stderr, shown only on a terminal and only once the
-/// work has taken more than a second; erased when it goes.
+/// work has taken more than a second; erased when it goes. What it shows, or else `work`, is
+/// the work under way (note_work).
 class progress_line {
 public:
-    explicit progress_line(bool enabled);
+    progress_line(bool enabled, std::string work);
     ~progress_line();
     progress_line(const progress_line&) = delete;
     progress_line& operator=(const progress_line&) = delete;

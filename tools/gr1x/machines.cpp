@@ -71,6 +71,7 @@ int run_machine(const machine_options& o, bool want_strategy) {
     const int verdict = r.realizable ? exit_realizable : exit_unrealizable;
     if (r.realizable != want_strategy) return no_machine(o, r.realizable);
     const std::uint64_t limit = o.max_memory_mib << 20;
+    note_work(want_strategy ? "extracting the strategy" : "extracting the counterstrategy");
     if (want_strategy)
         emit(extract_strategy(loaded.spec, g, r, mode, limit), "strategy");
     else
@@ -90,6 +91,7 @@ int run_verify(const verify_options& o) {
     text << in.rdbuf();
     const machine_file file = read_machine_json(text.str(), loaded.spec);
     if (file.syntax_error) throw failure{exit_bad_input, o.machine_path + ": error: " + file.error};
+    note_work("verifying");
     verdict v{false, file.error, std::nullopt};
     std::string kind = "machine";
     if (const auto* s = std::get_if<strategy>(&file.machine)) {
@@ -139,6 +141,7 @@ void add_machine_commands(CLI::App& app, std::function<int()>& run) {
         ->check(CLI::IsMember({"ae", "all"}));
     v->add_flag("--json", check->json, "print the result as one JSON object");
     v->add_option("-o,--output", check->output, "write the result to this file (atomically) instead of stdout");
+    check->add_time_limit(*v);
     v->callback([check, &run] { run = [check] { return run_verify(*check); }; });
 }
 
