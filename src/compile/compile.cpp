@@ -118,7 +118,7 @@ public:
         : c_(s, o.drop_unread_variables),
           options_(o),
           table_(c_.layout.words),
-          serial_expert_(std::in_place, c_, next_expander_++, o.reuse_replies, detail::builder_templates) {
+          serial_expert_(std::in_place, c_, next_expander_++, o.reuse_replies, detail::builder_templates, o.max_memory_bytes) {
         memory_limit_ = detail::memory_limit(o.max_memory_bytes);
         parts_.layout = c_.layout;
         parts_.choice_begin = {0};
@@ -129,7 +129,7 @@ public:
     }
 
     game build() {
-        detail::add_initial_states(c_, parts_.initial, [this](std::span<const std::uint64_t> state) { return insert(state); });
+        detail::add_initial_states(c_, options_.max_memory_bytes, parts_.initial, [this](std::span<const std::uint64_t> state) { return insert(state); });
         std::uint32_t level_begin = 0;
         while (level_begin < table_.size()) {
             const std::uint32_t level_end = table_.size();
@@ -202,7 +202,7 @@ private:
         if (!experts_) {
             experts_.emplace([this] {
                 if (!serial_expert_ || std::this_thread::get_id() != builder_thread_)
-                    return expander(c_, next_expander_++, options_.reuse_replies, detail::builder_templates);
+                    return expander(c_, next_expander_++, options_.reuse_replies, detail::builder_templates, options_.max_memory_bytes);
                 expander own = std::move(*serial_expert_);
                 serial_expert_.reset();
                 return own;

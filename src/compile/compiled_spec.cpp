@@ -1,6 +1,7 @@
 #include "compile/compiled_spec.hpp"
 
 #include <algorithm>
+#include <array>
 #include <span>
 
 namespace gr1x::detail {
@@ -35,9 +36,21 @@ compiled_spec::compiled_spec(const spec& s, bool drop_unread) : layout(s.variabl
     for (std::uint32_t v = 0; v < n; ++v) (s.variables[v].owner == player::env ? inputs : outputs).push_back(v);
     domains.resize(2 * std::size_t{n});
     for (std::uint32_t v = 0; v < n; ++v) domains[v] = domains[n + v] = {s.variables[v].low, s.variables[v].high};
+    std::array<std::vector<program>, section_count> parts;  // per section, its conjuncts split at top-level &
+    for (section sec : all_sections)
+        for (const conjunct& c : s[sec])
+            for (expr_id part : split_conjunction(s.exprs, c.formula)) parts[static_cast<std::size_t>(sec)].push_back(compile_formula(s.exprs, part, n));
+    // A variable that no formula reads is left out of the states (below) and not enumerated
+    // either: its values would only repeat each valuation of the others (26 such outputs made
+    // 2^26 copies of each initial state, and took 19 s for a game of 2 states).
+    std::vector<bool> enumerated(n, !drop_unread);
+    for (const std::vector<program>& section_parts : parts)
+        for (const program& p : section_parts)
+            for (slot_id slot : p.support) enumerated[slot % n] = true;
     auto slots_of = [&](const std::vector<std::uint32_t>& vars, bool next) {
         std::vector<slot_id> slots;
-        for (std::uint32_t v : vars) slots.push_back(v + (next ? n : 0));
+        for (std::uint32_t v : vars)
+            if (enumerated[v]) slots.push_back(v + (next ? n : 0));
         return slots;
     };
     // Slots that some transition formula reads, and the current slots of the goals over the
@@ -46,14 +59,10 @@ compiled_spec::compiled_spec(const spec& s, bool drop_unread) : layout(s.variabl
     auto note_reads = [&](const program& p) {
         for (slot_id slot : p.support) read[slot] = true;
     };
+    for (section sec : {section::env_trans, section::sys_trans})
+        for (const program& p : parts[static_cast<std::size_t>(sec)]) note_reads(p);
     auto solver = [&](section sec, std::vector<slot_id> free, const std::vector<slot_id>& late) {
-        std::vector<program> parts;
-        for (const conjunct& c : s[sec])
-            for (expr_id part : split_conjunction(s.exprs, c.formula))
-                parts.push_back(compile_formula(s.exprs, part, n));
-        if (sec == section::env_trans || sec == section::sys_trans)
-            for (const program& p : parts) note_reads(p);
-        return std::make_unique<section_solver>(std::move(parts), std::move(free), late, layout);
+        return std::make_unique<section_solver>(std::move(parts[static_cast<std::size_t>(sec)]), std::move(free), late, layout);
     };
     env_init = solver(section::env_init, slots_of(inputs, false), {});
     sys_init = solver(section::sys_init, slots_of(outputs, false), {});

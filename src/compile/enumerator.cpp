@@ -1,5 +1,9 @@
 #include "compile/enumerator.hpp"
 
+#include "core/memory_limit.hpp"
+
+#include <gr1x/error.hpp>
+
 #include <algorithm>
 #include <bit>
 #include <functional>
@@ -196,8 +200,9 @@ section_solver::section_solver(std::vector<program> conjuncts, std::vector<slot_
     }
 }
 
-std::unique_ptr<section_solver::workspace> section_solver::make_workspace() const {
+std::unique_ptr<section_solver::workspace> section_solver::make_workspace(std::uint64_t max_memory_bytes) const {
     auto ws = std::make_unique<workspace>();
+    ws->max_words = detail::memory_limit(max_memory_bytes) / 16;
     for (const conjunct_info& c : conjuncts_) ws->by_known_values.emplace_back(c.key.bits());
     ws->domain_values.resize(free_slots_.size());
     ws->slot_holder.assign(2 * std::size_t{num_vars_}, -1);
@@ -260,10 +265,21 @@ std::span<const std::uint64_t> section_solver::all_values(workspace& ws, std::ui
 }
 
 // Appends to `out`, for every way of picking one solution from each of `parts`, the OR of the
-// picks and `prefix` (the first part varies slowest).
-void section_solver::append_product(std::span<const std::span<const std::uint64_t>> parts,
+// picks and `prefix` (the first part varies slowest). Throws limit_error, before allocating,
+// when `out` would hold more than ws.max_words: one step of a spec that leaves 33 output bits
+// free has 2^33 replies, and bad_alloc, or the kernel, would stop it far past the limit.
+void section_solver::append_product(const workspace& ws, std::span<const std::span<const std::uint64_t>> parts,
                                     std::span<const std::uint64_t> prefix, std::vector<std::uint64_t>& out) const {
     const std::uint32_t w = layout_.words;
+    std::uint64_t words = w;
+    for (const std::span<const std::uint64_t> part : parts) {
+        const std::uint64_t solutions = part.size() / w;
+        words = solutions != 0 && words > ws.max_words / solutions ? ws.max_words + 1 : words * solutions;
+    }
+    if (words > ws.max_words - std::min<std::uint64_t>(ws.max_words, out.size()))
+        throw limit_error("memory limit reached: the valuations that one section of the spec allows at one step (the "
+                          "initial states, or one state's moves, or one move's replies) need more than " +
+                          std::to_string((ws.max_words * 8) >> 20) + " MiB");
     std::vector<std::uint64_t> acc(w * (parts.size() + 1), 0);
     std::copy(prefix.begin(), prefix.end(), acc.begin());
     auto step = [&](auto& self, std::size_t c) -> void {
@@ -468,7 +484,7 @@ std::span<const std::uint64_t> section_solver::solutions_of(workspace& ws, std::
         if (!collect_parts(ws, slots, next, others, groups, parts)) return;
         std::vector<std::uint64_t> prefix(w, 0);
         layout_.store(prefix, v % num_vars_, x);
-        append_product(parts, prefix, result);
+        append_product(ws, parts, prefix, result);
     };
     auto narrow = [&](auto& self, std::int64_t lo, std::int64_t hi) -> void {
         if (lo == hi) {
@@ -608,7 +624,7 @@ void section_solver::solve_specialized(workspace& ws, std::span<interval> slots,
     }
     if (solvable) {
         const std::vector<std::uint64_t> nothing(layout_.words, 0);
-        append_product(ws.parts, nothing, out);
+        append_product(ws, ws.parts, nothing, out);
     }
     if (!ws.answers_on) return;
     ws.answers.insert(ws.active, std::span(out).subspan(first));

@@ -134,6 +134,7 @@ public:
         std::size_t answer_hits = 0, answer_misses = 0;
         bool answers_on = true;
         std::vector<std::vector<std::uint64_t>> domain_values;  // per free slot, built on first use
+        std::uint64_t max_words = 0;  // of solutions in one output vector (make_workspace)
 
         // What prepare() found: the residuals of the conjuncts that read no late slot, and (per
         // late conjunct) the residual left for solve() to specialize to the late values.
@@ -170,7 +171,10 @@ public:
         std::vector<interval> saved;
         std::vector<std::vector<std::uint64_t>> filtered;  // per early group
     };
-    std::unique_ptr<workspace> make_workspace() const;
+    /// A workspace whose enumerations stop with limit_error before their solutions would take
+    /// more than half of `max_memory_bytes` (0: of detail::memory_limit's default), the other
+    /// half being room for the vector they grow in to double.
+    std::unique_ptr<workspace> make_workspace(std::uint64_t max_memory_bytes = 0) const;
 
     /// Specializes the conjuncts to the known slots other than the late ones, which must hold
     /// their whole domain. Call it whenever any known slot other than a late one changes.
@@ -215,8 +219,8 @@ private:
                        std::vector<std::span<const std::uint64_t>>& parts) const;
     bool filter_early(workspace& ws, std::span<interval> slots, bool& solvable) const;
     void find_early_groups(workspace& ws) const;
-    void append_product(std::span<const std::span<const std::uint64_t>> parts, std::span<const std::uint64_t> prefix,
-                        std::vector<std::uint64_t>& out) const;
+    void append_product(const workspace& ws, std::span<const std::span<const std::uint64_t>> parts,
+                        std::span<const std::uint64_t> prefix, std::vector<std::uint64_t>& out) const;
     std::span<const std::uint64_t> all_values(workspace& ws, std::uint32_t free_index) const;
 
     std::vector<conjunct_info> conjuncts_;

@@ -146,12 +146,13 @@ inline constexpr template_bounds exploring_templates{std::uint64_t{1} << 20, std
 // Per-thread successor enumeration.
 class expander {
 public:
-    expander(const compiled_spec& c, std::uint32_t index, bool reuse_replies, template_bounds bounds)
+    /// `max_memory_bytes` bounds one state's moves and one move's replies (make_workspace).
+    expander(const compiled_spec& c, std::uint32_t index, bool reuse_replies, template_bounds bounds, std::uint64_t max_memory_bytes)
         : index_(index),
           c_(c),
           slots_(c.domains),
-          env_ws_(c.env_trans->make_workspace()),
-          sys_ws_(c.sys_trans->make_workspace()),
+          env_ws_(c.env_trans->make_workspace(max_memory_bytes)),
+          sys_ws_(c.sys_trans->make_workspace(max_memory_bytes)),
           goals_(c),
           reuse_replies_(reuse_replies),
           templates_on_(reuse_replies),
@@ -478,14 +479,17 @@ private:
 };
 
 /// Adds the initial states to `out`, grouped for the `ae` semantics (see initial_states), each
-/// numbered by insert(packed state).
+/// numbered by insert(packed state); `max_memory_bytes` as for expander.
 template <class Insert>
-void add_initial_states(const compiled_spec& c, initial_states& out, Insert&& insert) {
+void add_initial_states(const compiled_spec& c, std::uint64_t max_memory_bytes, initial_states& out, Insert&& insert) {
     const std::uint32_t w = c.layout.words;
     std::vector<interval> slots = c.domains;
-    auto env_ws = c.env_init->make_workspace();
-    auto sys_ws = c.sys_init->make_workspace();
+    auto env_ws = c.env_init->make_workspace(max_memory_bytes);
+    auto sys_ws = c.sys_init->make_workspace(max_memory_bytes);
     std::vector<std::uint64_t> inputs, outputs, state(w);
+    // Per state: 1 + the last group that lists it. Valuations that differ only in variables the
+    // states leave out are one state, listed once per group.
+    std::vector<std::uint32_t> listed_in;
     c.env_init->prepare(*env_ws, slots);
     c.env_init->solve(*env_ws, slots, inputs);
     for (std::size_t i = 0; i < inputs.size(); i += w) {
@@ -494,9 +498,14 @@ void add_initial_states(const compiled_spec& c, initial_states& out, Insert&& in
         outputs.clear();
         c.sys_init->prepare(*sys_ws, slots);
         c.sys_init->solve(*sys_ws, slots, outputs);
+        const auto group = static_cast<std::uint32_t>(out.group_begin.size());  // 1 + this group's index
         for (std::size_t o = 0; o < outputs.size(); o += w) {
             for (std::uint32_t k = 0; k < w; ++k) state[k] = (x[k] | outputs[o + k]) & c.stored_mask[k];
-            out.states.push_back(insert(std::span<const std::uint64_t>(state)));
+            const std::uint32_t id = insert(std::span<const std::uint64_t>(state));
+            if (id >= listed_in.size()) listed_in.resize(std::size_t{id} + 1, 0);
+            if (listed_in[id] == group) continue;
+            listed_in[id] = group;
+            out.states.push_back(id);
         }
         out.group_begin.push_back(static_cast<std::uint32_t>(out.states.size()));
         c.forget(slots, 0, c.inputs);

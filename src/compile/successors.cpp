@@ -10,9 +10,9 @@ successors::successors(const compiled_spec& c, const compile_options& options)
     : c_(c),
       max_states_(options.max_states),
       table_(c_.layout.words),
-      expander_(c_, 0, options.reuse_replies, exploring_templates),
+      expander_(c_, 0, options.reuse_replies, exploring_templates, options.max_memory_bytes),
       packed_(c_.layout.words) {
-    add_initial_states(c_, initial_, [this](std::span<const std::uint64_t> state) { return insert(state, hash_state(state)); });
+    add_initial_states(c_, options.max_memory_bytes, initial_, [this](std::span<const std::uint64_t> state) { return insert(state, hash_state(state)); });
 }
 
 node_id successors::insert(std::span<const std::uint64_t> state, std::uint64_t hash) {

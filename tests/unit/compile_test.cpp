@@ -231,8 +231,31 @@ TEST_CASE("the initial condition may be unsatisfiable for either player", "[comp
     CHECK(none.num_states() == 0);
     const game empty_group = compile_text("[INPUT]\na\n[OUTPUT]\nb\n[SYS_INIT]\na -> FALSE\n");
     REQUIRE(empty_group.initial().groups() == 2);
-    CHECK(empty_group.initial().group(0).size() + empty_group.initial().group(1).size() == 2);
+    // b, which no formula reads, is not enumerated: the group of !a lists its one state once.
+    CHECK(empty_group.initial().group(0).size() + empty_group.initial().group(1).size() == 1);
     CHECK((empty_group.initial().group(0).empty() || empty_group.initial().group(1).empty()));
+}
+
+TEST_CASE("variables that no formula reads are neither stored nor enumerated", "[compile]") {
+    const std::string sections = "[SYS_TRANS]\nb' <-> a\n[SYS_LIVENESS]\nb\n";
+    std::string unused_inputs, unused_outputs;
+    for (int k = 0; k < 20; ++k) {
+        unused_inputs.append("u").append(std::to_string(k)).append("\n");
+        unused_outputs.append("v").append(std::to_string(k)).append("\n");
+    }
+    // Enumerating the 2^20 values of either group would pass this limit at once.
+    const compile_options small{.max_memory_bytes = std::uint64_t{4} << 20};
+    const game plain = compile_text("[INPUT]\na\n[OUTPUT]\nb\n" + sections, input_format::structuredslugs, small);
+    const game padded = compile_text("[INPUT]\na\n" + unused_inputs + "[OUTPUT]\nb\n" + unused_outputs + sections,
+                                     input_format::structuredslugs, small);
+    CHECK(padded.num_states() == plain.num_states());
+    CHECK(padded.num_choices() == plain.num_choices());
+    CHECK(padded.num_edges() == plain.num_edges());
+    CHECK(padded.initial().groups() == plain.initial().groups());
+    CHECK(padded.initial().states == plain.initial().states);
+    // With every variable kept, they are enumerated like the others.
+    const game kept = compile_text("[INPUT]\na\nu\n[OUTPUT]\nb\n" + sections, input_format::structuredslugs, every_variable());
+    CHECK(kept.num_states() == 2 * compile_text("[INPUT]\na\n[OUTPUT]\nb\n" + sections, input_format::structuredslugs, every_variable()).num_states());
 }
 
 TEST_CASE("a state limit stops the build with a limit_error that says how far it got", "[compile]") {
