@@ -12,6 +12,7 @@
 #include <gr1x/workspace.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <map>
 
@@ -81,6 +82,13 @@ private:
             }
             if (flag != "0" && flag != "1") {
                 error({file_, l.line, l.column}, "expected 'name, 1' (enabled) or 'name, 0' (disabled), found '" + l.text + "'");
+                continue;
+            }
+            // Names become variables in LTL formulas and in every format convert writes.
+            const bool identifier = !name.empty() && !std::isdigit(static_cast<unsigned char>(name.front())) &&
+                                    std::all_of(name.begin(), name.end(), [](unsigned char ch) { return std::isalnum(ch) || ch == '_'; });
+            if (!identifier) {
+                error({file_, l.line, l.column}, "'" + name + "' is not a proposition name: expected letters, digits and '_', not starting with a digit");
                 continue;
             }
             propositions_.push_back({name, flag == "1", l, list});
