@@ -22,11 +22,12 @@ struct spec_write_options {
     std::vector<std::string> header;
 };
 
-/// The spec as slugsin or structuredslugs text (throws usage_error for other formats). Each
-/// formula is preceded by a comment naming its source line and text. Integers that are not a
-/// power-of-two range get range constraints, as slugs' own compiler adds them. A comparison
-/// in slugsin expands over the values of its integer variables; throws usage_error when that
-/// would exceed 65536 combinations.
+/// The spec as slugsin, structuredslugs or spc (gr1c) text (throws usage_error for ltlmop).
+/// Each formula is preceded by a comment naming its source line and text. Integers that are
+/// not a power-of-two range get range constraints, as slugs' own compiler adds them. A
+/// comparison in slugsin expands over the values of its integer variables; throws usage_error
+/// when that would exceed 65536 combinations, and when a variable's name cannot be read back
+/// in the format (structuredslugs and spc allow fewer characters than slugsin).
 std::string write_spec(const spec& s, input_format to, const spec_write_options& options = {});
 
 }  // namespace gr1x

@@ -3,6 +3,7 @@
 
 #include "convert/comparison.hpp"
 #include "convert/spc_writer.hpp"
+#include "parse/front_ends.hpp"
 
 #include <functional>
 #include <map>
@@ -29,7 +30,7 @@ public:
     writer(const spec& s, input_format to, const spec_write_options& o)
         : s_(s), slugsin_(to == input_format::slugsin), header_(o.header) {
         if (to != input_format::slugsin && to != input_format::structuredslugs)
-            throw usage_error("specs can be written as slugsin or structuredslugs only");
+            throw usage_error("specs can be written as slugsin, structuredslugs or spc only");
         for (std::uint32_t v = 0; v < s.variables.size(); ++v) {
             const variable& var = s.variables[v];
             if (var.type != expr_type::integer || !slugsin_) continue;
@@ -162,6 +163,11 @@ private:
 
 std::string write_spec(const spec& s, input_format to, const spec_write_options& options) {
     if (to == input_format::spc) return detail::write_spc(s, options);
+    if (to == input_format::structuredslugs)
+        for (const variable& v : s.variables)
+            if (!detail::is_structuredslugs_name(v.name))
+                throw usage_error("variable '" + v.name + "' cannot be written as structuredslugs, whose names are letters, digits, "
+                                  "'_' and '.', not starting with a digit, and none of its keywords (X, F, G, U, W, next, TRUE, FALSE, ...)");
     return writer(s, to, options).write();
 }
 

@@ -25,6 +25,12 @@ bool is_keyword(std::string_view w) {
     return false;
 }
 
+// Whether a declared name may have character i: a prime or '@' would read as part of a formula.
+bool name_char_at(std::string_view name, std::size_t i) {
+    const char c = name[i];
+    return c != '\'' && c != '@' && word_char(c) && (i > 0 || word_start(c));
+}
+
 // Multi-character operators first, so that the longest one matches.
 constexpr std::array<std::string_view, 28> operators = {
     "<-->", "<->", "-->", "->", "<=", ">=", "!=", "<>", "[]", "()", "&&", "||", "/\\", "\\/",
@@ -339,12 +345,10 @@ void declare(spec_builder& b, player owner, const source_line& line) {
             throw line_error{range_column, "the range " + std::to_string(v.low) + "..." + std::to_string(v.high) + " is empty"};
     }
     if (name.empty()) throw line_error{name_column, "the variable name is missing"};
-    for (std::size_t i = 0; i < name.size(); ++i) {
-        const char c = name[i];
-        if (c == '\'' || c == '@' || !word_char(c) || (i == 0 && !word_start(c)))
+    for (std::size_t i = 0; i < name.size(); ++i)
+        if (!name_char_at(name, i))
             throw line_error{name_column + static_cast<std::uint32_t>(i),
-                             "invalid character '" + std::string(1, c) + "' in variable name '" + std::string(name) + "'"};
-    }
+                             "invalid character '" + std::string(1, name[i]) + "' in variable name '" + std::string(name) + "'"};
     if (is_keyword(name)) throw line_error{name_column, "'" + std::string(name) + "' is a keyword, not a variable name"};
     v.name = std::string(name);
     b.declare(std::move(v));
@@ -365,6 +369,13 @@ parse_result parse_structuredslugs(std::string_view text, std::string file) {
     };
     read_sections(text, b, fe);
     return b.finish();
+}
+
+bool is_structuredslugs_name(std::string_view name) {
+    if (name.empty() || is_keyword(name)) return false;
+    for (std::size_t i = 0; i < name.size(); ++i)
+        if (!name_char_at(name, i)) return false;
+    return true;
 }
 
 }  // namespace gr1x::detail
