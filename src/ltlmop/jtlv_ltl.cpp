@@ -224,7 +224,8 @@ std::vector<expr_id> follow_constraints(const std::vector<std::vector<std::uint3
 
 std::vector<diagnostic> translate_jtlv_ltl(const std::vector<spec_sentence_line>& lines, const english_vocabulary& vocabulary,
                                            const std::vector<std::vector<std::uint32_t>>& neighbours,
-                                           const std::string& file, spec& s) {
+                                           const source_location& spec_header, spec& s) {
+    const std::string& file = spec_header.file;
     std::vector<diagnostic> errors;
     bool guarantees = false, split = false;
     for (const spec_sentence_line& l : lines) {
@@ -258,7 +259,7 @@ std::vector<diagnostic> translate_jtlv_ltl(const std::vector<spec_sentence_line>
         }
     }
     if (!split && errors.empty())
-        errors.push_back({{file, lines.empty() ? 0 : lines.front().line.line, 1},
+        errors.push_back({lines.empty() ? spec_header : source_location{file, lines.front().line.line, 1},
                           "an LTL spec needs a line of dashes ('--') between the assumptions and the guarantees"});
     return errors;
 }

@@ -18,8 +18,9 @@ namespace gr1x::detail {
 /// `s.x` robot propositions or regions (a bare region name too), `s.bitI` LTLMoP's location bits
 /// over `location_count` locations; `FOLLOW_SENSOR_CONSTRAINTS` in the assumptions makes the
 /// sensors `sbit0...` follow the map's topology, as LTLMoP's follow example expects.
+/// `spec_header` is where the `Spec:` header is, in the file the lines are from.
 std::vector<diagnostic> translate_jtlv_ltl(const std::vector<spec_sentence_line>& lines, const english_vocabulary& vocabulary,
                                            const std::vector<std::vector<std::uint32_t>>& neighbours,
-                                           const std::string& file, spec& s);
+                                           const source_location& spec_header, spec& s);
 
 }  // namespace gr1x::detail

@@ -53,7 +53,7 @@ public:
         if (!result_.errors.empty()) return std::move(result_);
 
         const std::vector<std::vector<std::uint32_t>> neighbours = neighbours_of(*result_.workspace);
-        std::vector<diagnostic> errors = parser == "ltl" ? translate_jtlv_ltl(lines, vocabulary_, neighbours, file_, spec_)
+        std::vector<diagnostic> errors = parser == "ltl" ? translate_jtlv_ltl(lines, vocabulary_, neighbours, {file_, spec_text->line, 1}, spec_)
                                                          : translate_structured_english(lines, vocabulary_, spec_, result_.warnings);
         explain_disabled(errors, lines);
         for (diagnostic& d : errors) result_.errors.push_back(std::move(d));

@@ -196,6 +196,16 @@ TEST_CASE("bad LTLMoP specs fail with the line and the reason", "[ltlmop]") {
         REQUIRE_FALSE(r.spec);
         CHECK(contains(all_messages(r), "SLURP"));
     }
+    SECTION("an empty LTL spec, at its Spec: header") {
+        const parse_result r = parse_temp("empty_ltl", settings("CompileOptions:\nparser: ltl\n"), two_rooms());
+        REQUIRE_FALSE(r.spec);
+        CHECK(contains(all_messages(r), "test.spec:11:1: error: an LTL spec needs a line of dashes"));
+    }
+    SECTION("a proposition name that is not an identifier") {
+        const parse_result r = parse_temp("bad_name", "Actions:\nbeep, 1\ndo beep if you are in left\nRegionFile:\nmap.regions\nSpec:\nVisit left\n", two_rooms());
+        REQUIRE_FALSE(r.spec);
+        CHECK(contains(all_messages(r), "test.spec:3:1: error: 'do beep if you are in left' is not a proposition name"));
+    }
     SECTION("a file without the headers it needs, at its first line") {
         const parse_result no_header = parse_temp("no_header", "# nothing here\n", two_rooms());
         REQUIRE_FALSE(no_header.spec);

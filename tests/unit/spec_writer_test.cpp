@@ -50,3 +50,13 @@ TEST_CASE("integers in slugsin: slugs' bit names, range limits, or LTLMoP's regi
     CHECK(infix.find("(c = c')") != std::string::npos);  // operands in the store's order
     CHECK_THROWS_AS(write_spec(s, input_format::ltlmop), usage_error);
 }
+
+TEST_CASE("a name structuredslugs cannot read back is refused instead of written", "[writer]") {
+    // slugsin takes any name without blanks: a lone bit name is a Boolean, and gr1c's X is no keyword there.
+    for (const auto& [text, format] : {std::pair{"[INPUT]\nobs@1\n[ENV_TRANS]\nobs@1'\n", input_format::slugsin},
+                                       std::pair{"ENV: X;\nSYS: y;\nENVTRANS: [](X' | !X);\n", input_format::spc}}) {
+        const spec s = parse_ok(text, format);
+        CHECK_THROWS_AS(write_spec(s, input_format::structuredslugs), usage_error);
+        CHECK_NOTHROW(parse_ok(write_spec(s, input_format::slugsin), input_format::slugsin));
+    }
+}
