@@ -9,6 +9,7 @@
 #include "compile/program.hpp"
 #include "compile/state_table.hpp"
 
+#include <gr1x/error.hpp>
 #include <gr1x/game.hpp>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -247,6 +249,7 @@ public:
                     replies_known_ = true;
                 }
                 e.reply_counts.push_back(static_cast<std::uint32_t>(replies_.size() / w));
+                check_batch_words(e);
                 for (std::size_t r = 0; r < replies_.size(); r += w) {
                     const std::size_t at = e.targets.size();
                     for (std::uint32_t i = 0; i < w; ++i) e.targets.push_back((x[i] | replies_[r + i]) & c_.stored_mask[i]);
@@ -420,6 +423,17 @@ private:
         moves_by_class_.clear();
         seen_trims_ = sys_ws_->trims;
         seen_resets_ = goals_.resets();
+    }
+
+    // One state's replies are bounded as each move's are (section_solver::make_workspace): a
+    // state with 2^20 moves of 2^20 replies each, all different, would fill any memory before
+    // the builder could count them.
+    void check_batch_words(const expansion& e) const {
+        const std::uint64_t w = c_.layout.words;
+        const std::uint64_t words = e.targets.size() + e.target_hashes.size() + replies_.size() / w * (w + 1);
+        if (words > sys_ws_->max_words)
+            throw limit_error("memory limit reached: the replies of one state's moves need more than " +
+                              std::to_string((sys_ws_->max_words * 8) >> 20) + " MiB");
     }
 
     bool reads_next_input(const program& p) const {

@@ -2,6 +2,7 @@
 #include "support/game_helpers.hpp"
 
 #include <gr1x/compile.hpp>
+#include <gr1x/on_the_fly.hpp>
 #include <gr1x/error.hpp>
 #include <gr1x/generate.hpp>
 #include <gr1x/solve.hpp>
@@ -272,6 +273,40 @@ TEST_CASE("a state limit stops the build with a limit_error that says how far it
     compile_options tiny_memory;
     tiny_memory.max_memory_bytes = 1000;
     CHECK_THROWS_AS(compile(gr1x::test::parse_ok(counter, input_format::structuredslugs), tiny_memory), limit_error);
+}
+
+TEST_CASE("the memory limit bounds the initial states and one state's replies as they are made", "[compile]") {
+    std::string variables = "[INPUT]\n", outputs = "[OUTPUT]\n", pinned = "[ENV_INIT]\n", follow = "[SYS_TRANS]\n",
+                goals = "[SYS_LIVENESS]\n";
+    for (int k = 0; k < 12; ++k) {
+        const std::string i = std::to_string(k);
+        variables.append("a").append(i).append("\n");
+        outputs.append("b").append(i).append("\n");
+        pinned.append("!a").append(i).append("\n");
+        follow.append("b").append(i).append("' <-> a").append(i).append(" & b").append(i).append("\n");
+        goals.append("a").append(i).append(" & b").append(i).append("\n");
+    }
+    variables += outputs;
+    auto message = [](const std::string& text, bool on_the_fly) {
+        const spec s = gr1x::test::parse_ok(text, input_format::structuredslugs);
+        const compile_options limit{.max_memory_bytes = std::uint64_t{64} << 20};
+        try {
+            if (on_the_fly)
+                solve_on_the_fly(s, {.compile = limit});
+            else
+                compile(s, limit);
+        } catch (const limit_error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no limit_error");
+    };
+    // Every valuation of the 24 variables is initial: 2^24 states, 400 MiB with their index.
+    CHECK(message(variables + follow, false).find("the game would need more than 64 MiB") != std::string::npos);
+    CHECK(message(variables + follow, true).find("the initial states need more than 64 MiB") != std::string::npos);
+    // One initial input; each of the first state's 2^12 moves has 2^11 replies, all different:
+    // 128 MiB, against half the limit.
+    CHECK(message(variables + pinned + "[SYS_TRANS]\nb0' <-> !a0'\n" + goals, false)
+              .find("the replies of one state's moves need more than 32 MiB") != std::string::npos);
 }
 
 TEST_CASE("the game does not depend on the number of threads", "[compile]") {
