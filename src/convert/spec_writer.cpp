@@ -134,10 +134,24 @@ private:
                     break;
                 case expr_op::variable: out = s_.variables[n.var].name + (n.next ? "'" : ""); break;
                 case expr_op::negation: out = "!" + text(n.lhs); break;
-                default: out = "(" + text(n.lhs) + infix.at(n.op) + text(n.rhs) + ")"; break;
+                default:
+                    out = outside_domain(n) ? "FALSE" : "(" + text(n.lhs) + infix.at(n.op) + text(n.rhs) + ")";
+                    break;
             }
         }
         return memo_[id] = out;
+    }
+
+    // Whether n equates a variable with a constant outside its range (gr1c allows that: it is
+    // false), which structuredslugs rejects as a typo.
+    bool outside_domain(const expr_node& n) const {
+        if (n.op != expr_op::equal) return false;
+        const expr_node &l = s_.exprs[n.lhs], &r = s_.exprs[n.rhs];
+        const expr_node& var = l.op == expr_op::variable ? l : r;
+        const expr_node& constant = l.op == expr_op::variable ? r : l;
+        if (var.op != expr_op::variable || constant.op != expr_op::constant) return false;
+        const variable& v = s_.variables[var.var];
+        return constant.value < v.low || constant.value > v.high;
     }
 
     // A comparison over integers, in slugsin: the disjunction, over the values of its integer

@@ -8,6 +8,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <sstream>
+
 using namespace gr1x;
 using gr1x::test::parse_ok;
 
@@ -59,4 +61,16 @@ TEST_CASE("a name structuredslugs cannot read back is refused instead of written
         CHECK_THROWS_AS(write_spec(s, input_format::structuredslugs), usage_error);
         CHECK_NOTHROW(parse_ok(write_spec(s, input_format::slugsin), input_format::slugsin));
     }
+}
+
+TEST_CASE("gr1c's comparisons with a constant outside the range are written as what they mean", "[writer]") {
+    // x = 12 is false for x in 0...3 in gr1c; structuredslugs rejects it as a typo.
+    const spec s = parse_ok("ENV: x [0,3];\nSYS: y;\nENVTRANS: [](x = 12 -> x' != 7);\nSYSGOAL: []<>(y | x = 9);\n", input_format::spc);
+    const std::string text = write_spec(s, input_format::structuredslugs);
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);)
+        if (!line.starts_with("#")) CHECK(line.find("= 12") == std::string::npos);  // comments quote the source
+    const spec again = parse_ok(text, input_format::structuredslugs);
+    CHECK(solve(compile(again)).realizable == solve(compile(s)).realizable);
+    CHECK(again[section::sys_liveness].size() == 1);
 }
