@@ -36,6 +36,7 @@ add_executable(gr1x_tests
   unit/analyze_test.cpp
   unit/core_explain_test.cpp
   unit/corpus_test.cpp
+  unit/mutated_specs_test.cpp
   unit/play_test.cpp
   cli/cli_test.cpp
   cli/machines_cli_test.cpp
