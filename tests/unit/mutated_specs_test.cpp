@@ -121,7 +121,12 @@ TEST_CASE("mutated specs: every parser returns a spec or errors at a line, and w
     const std::vector<seed_file> seeds = seed_files();
     REQUIRE(seeds.size() >= 5);  // the bundled specs at least
     const std::uint64_t first_seed = test::seed_setting("GR1X_RANDOM_FIRST_SEED", 1);
-    const std::uint64_t count = test::seed_setting("GR1X_RANDOM_SEEDS", 1500);
+#if defined(__SANITIZE_ADDRESS__)
+    const std::uint64_t default_count = 300;  // 1 500 took 371 s there, 14 s in release
+#else
+    const std::uint64_t default_count = 1500;
+#endif
+    const std::uint64_t count = test::seed_setting("GR1X_RANDOM_SEEDS", default_count);
     std::uint64_t parsed = 0, decided = 0, converted = 0;
     for (std::uint64_t seed = first_seed; seed < first_seed + count; ++seed) {
         std::mt19937_64 rng(seed);
