@@ -106,7 +106,7 @@ std::string mutate(const std::string& text, std::mt19937_64& rng) {
 // The verdict under `ae`, or nullopt past the limits (a mutation may make a spec far larger).
 std::optional<bool> realizable_within_limits(const spec& s) {
     try {
-        return solve(compile(s, {.max_states = 3000, .max_memory_bytes = std::uint64_t{256} << 20, .threads = 1}),
+        return solve(compile(s, {.max_states = 3000, .max_memory_bytes = std::uint64_t{32} << 20, .threads = 1}),
                      {.init = init_mode::ae, .threads = 1, .record_ranks = false})
             .realizable;
     } catch (const limit_error&) {
