@@ -129,11 +129,9 @@ public:
     }
 
     game build() {
-        detail::add_initial_states(c_, options_.max_memory_bytes, parts_.initial, [this](std::span<const std::uint64_t> state) {
-            const node_id id = insert(state);
-            if (id + 1 == table_.size() && table_.size() % initial_check_every == 0) check_memory();  // 2^24 initial states are 400 MiB
-            return id;
-        });
+        detail::add_initial_states(
+            c_, options_.max_memory_bytes, parts_.initial, [this](std::span<const std::uint64_t> state) { return insert(state); },
+            [this] { check_memory(); });
         std::uint32_t level_begin = 0;
         while (level_begin < table_.size()) {
             const std::uint32_t level_end = table_.size();
@@ -153,7 +151,6 @@ private:
     static constexpr std::uint32_t batch_states = 64;
     static constexpr std::uint64_t batch_replies = std::uint64_t{1} << 16;
     static constexpr std::uint64_t max_kept_batch_bytes = std::uint64_t{64} << 20;
-    static constexpr std::uint32_t initial_check_every = 4096;  // new initial states between memory checks
 
     node_id insert(std::span<const std::uint64_t> state) { return insert(state, detail::hash_state(state)); }
     node_id insert(std::span<const std::uint64_t> state, std::uint64_t hash) {

@@ -493,9 +493,11 @@ private:
 };
 
 /// Adds the initial states to `out`, grouped for the `ae` semantics (see initial_states), each
-/// numbered by insert(packed state); `max_memory_bytes` as for expander.
-template <class Insert>
-void add_initial_states(const compiled_spec& c, std::uint64_t max_memory_bytes, initial_states& out, Insert&& insert) {
+/// numbered by insert(packed state); `max_memory_bytes` as for expander. Calls check_memory()
+/// after every 4096 new states: 2^24 initial states take 400 MiB before any expansion.
+template <class Insert, class Check>
+void add_initial_states(const compiled_spec& c, std::uint64_t max_memory_bytes, initial_states& out, Insert&& insert,
+                        Check&& check_memory) {
     const std::uint32_t w = c.layout.words;
     std::vector<interval> slots = c.domains;
     auto env_ws = c.env_init->make_workspace(max_memory_bytes);
@@ -516,7 +518,10 @@ void add_initial_states(const compiled_spec& c, std::uint64_t max_memory_bytes, 
         for (std::size_t o = 0; o < outputs.size(); o += w) {
             for (std::uint32_t k = 0; k < w; ++k) state[k] = (x[k] | outputs[o + k]) & c.stored_mask[k];
             const std::uint32_t id = insert(std::span<const std::uint64_t>(state));
-            if (id >= listed_in.size()) listed_in.resize(std::size_t{id} + 1, 0);
+            if (id >= listed_in.size()) {
+                listed_in.resize(std::size_t{id} + 1, 0);
+                if (listed_in.size() % 4096 == 0) check_memory();
+            }
             if (listed_in[id] == group) continue;
             listed_in[id] = group;
             out.states.push_back(id);

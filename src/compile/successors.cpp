@@ -14,16 +14,15 @@ successors::successors(const compiled_spec& c, const compile_options& options)
       table_(c_.layout.words),
       expander_(c_, 0, options.reuse_replies, exploring_templates, options.max_memory_bytes),
       packed_(c_.layout.words) {
-    // The solver checks the memory as it expands; the initial states come before (2^24 of them
-    // take 400 MiB).
+    // The solver checks the memory as it expands; the initial states come before.
     const std::uint64_t limit = memory_limit(options.max_memory_bytes);
-    add_initial_states(c_, options.max_memory_bytes, initial_, [&](std::span<const std::uint64_t> state) {
-        const node_id id = insert(state, hash_state(state));
-        if (id + 1 == table_.size() && table_.size() % 4096 == 0 && memory_bytes() + 4 * initial_.states.size() > limit)
-            throw limit_error("memory limit reached: the initial states need more than " + std::to_string(limit >> 20) + " MiB; " +
-                              std::to_string(table_.size()) + " states discovered");
-        return id;
-    });
+    add_initial_states(
+        c_, options.max_memory_bytes, initial_, [this](std::span<const std::uint64_t> state) { return insert(state, hash_state(state)); },
+        [&] {
+            if (memory_bytes() + 4 * initial_.states.size() > limit)
+                throw limit_error("memory limit reached: the initial states need more than " + std::to_string(limit >> 20) +
+                                  " MiB; " + std::to_string(table_.size()) + " states discovered");
+        });
 }
 
 node_id successors::insert(std::span<const std::uint64_t> state, std::uint64_t hash) {
