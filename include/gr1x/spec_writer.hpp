@@ -25,9 +25,12 @@ struct spec_write_options {
 /// The spec as slugsin, structuredslugs or spc (gr1c) text (throws usage_error for ltlmop).
 /// Each formula is preceded by a comment naming its source line and text. Integers that are
 /// not a power-of-two range get range constraints, as slugs' own compiler adds them. A
-/// comparison in slugsin expands over the values of its integer variables; throws usage_error
-/// when that would exceed 65536 combinations, and when a variable's name cannot be read back
-/// in the format (structuredslugs and spc allow fewer characters than slugsin).
+/// comparison in slugsin becomes a circuit over the bits of its integers (in a `$` buffer);
+/// in spc one that gr1c cannot say expands over the values of its integers, with a range of
+/// values of the one with the largest domain in each case. Throws usage_error when that
+/// expansion would exceed 65536 cases or 2^24 combinations, and when a variable's name
+/// cannot be read back in the format (structuredslugs and spc allow fewer characters than
+/// slugsin).
 std::string write_spec(const spec& s, input_format to, const spec_write_options& options = {});
 
 }  // namespace gr1x

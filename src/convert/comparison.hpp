@@ -1,7 +1,7 @@
 #pragma once
-// Writing an integer comparison for a target that cannot say it directly (slugsin has no
-// integers, gr1c compares a variable with a number only): the comparison holds exactly for
-// some values of the integer variables it mentions, and the writers spell out those.
+// Writing an integer comparison for gr1c, which compares a variable with a number only: the
+// comparison holds exactly for some values of the integer variables it mentions, and the spc
+// writer spells out those. (slugsin gets a circuit over the integers' bits instead.)
 
 #include <gr1x/error.hpp>
 #include <gr1x/spec.hpp>
@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,13 +20,24 @@ namespace gr1x::detail {
 using integer_mention = std::pair<std::uint32_t, bool>;
 using integer_values = std::map<integer_mention, std::int64_t>;
 
-struct comparison_cases {
-    std::vector<integer_values> holds;  ///< every combination of values for which it holds
-    std::uint64_t combinations = 1;     ///< all combinations tried
+/// The values of the other integers, and the run of values of the innermost one, for which a
+/// comparison holds.
+struct comparison_case {
+    integer_values values;
+    std::int64_t low = 0, high = 0;
 };
 
-/// Tries every combination of values of the integers `comparison` mentions; more than 65536
-/// combinations throw usage_error naming `target`.
+struct comparison_cases {
+    std::optional<integer_mention> inner;  ///< the integer with the largest domain; none without integers
+    std::vector<comparison_case> holds;    ///< every case in which it holds
+    std::uint64_t combinations = 1;        ///< of values of all its integers
+    std::uint64_t satisfying = 0;          ///< of those, how many it holds for
+};
+
+/// Tries every combination of values of the integers `comparison` mentions, the one with the
+/// largest domain (the last of those) innermost, so that a case gives a run of its values (a
+/// linear comparison holds on one run). More than 65536 cases of the others, or 2^24 combinations in all, throw
+/// usage_error naming `target`.
 inline comparison_cases expand_comparison(const spec& s, expr_id comparison, const std::string& target) {
     integer_values value;
     comparison_cases out;
@@ -39,7 +51,12 @@ inline comparison_cases expand_comparison(const spec& s, expr_id comparison, con
         }
     };
     collect(comparison);
-    if (out.combinations > 65536)
+    const auto domain = [&](const integer_mention& m) { return s.variables[m.first].domain_size(); };
+    std::uint64_t inner_size = 1;
+    for (const auto& [key, x] : value)
+        if (domain(key) >= inner_size) out.inner = key, inner_size = domain(key);
+    const std::uint64_t outer = out.combinations / inner_size;
+    if (outer > 65536 || out.combinations > (std::uint64_t{1} << 24))
         throw usage_error("a comparison over " + std::to_string(value.size()) + " integers has " +
                           std::to_string(out.combinations) + " value combinations, too many to write " + target);
     std::function<std::int64_t(expr_id)> eval = [&](expr_id e) -> std::int64_t {
@@ -54,14 +71,24 @@ inline comparison_cases expand_comparison(const spec& s, expr_id comparison, con
             default: throw internal_error("a Boolean term inside a comparison");
         }
     };
-    for (std::uint64_t k = 0; k < out.combinations; ++k) {
+    for (std::uint64_t k = 0; k < outer; ++k) {
         std::uint64_t rest = k;
         for (auto& [key, x] : value) {
-            const std::uint64_t size = s.variables[key.first].domain_size();
-            x = s.variables[key.first].low + static_cast<std::int64_t>(rest % size);
-            rest /= size;
+            if (key == out.inner) continue;
+            x = s.variables[key.first].low + static_cast<std::int64_t>(rest % domain(key));
+            rest /= domain(key);
         }
-        if (eval(comparison)) out.holds.push_back(value);
+        comparison_case run;
+        bool open = false;
+        for (std::uint64_t i = 0; i < inner_size; ++i) {
+            std::int64_t inner_value = 0;
+            if (out.inner) inner_value = value.at(*out.inner) = s.variables[out.inner->first].low + static_cast<std::int64_t>(i);
+            const bool holds = eval(comparison) != 0;
+            out.satisfying += holds;
+            if (holds && !open) run = {value, inner_value, inner_value}, open = true;
+            if (holds) run.high = inner_value;
+            if ((!holds || i + 1 == inner_size) && open) out.holds.push_back(run), open = false;
+        }
     }
     return out;
 }

@@ -231,15 +231,26 @@ private:
 
     std::string expand(expr_id id, bool drop_primes) {
         const comparison_cases cases = expand_comparison(s_, id, "for gr1c");
-        if (cases.holds.empty()) return "False";
-        if (cases.holds.size() == cases.combinations) return "True";
+        if (cases.satisfying == 0) return "False";
+        if (cases.satisfying == cases.combinations) return "True";
         std::string out;
-        for (const integer_values& values : cases.holds) {
-            std::string term;
-            for (const auto& [key, x] : values)
-                term += (term.empty() ? "" : " & ") + name(key.first, key.second, drop_primes) + " = " +
-                        std::to_string(x - s_.variables[key.first].low);
-            out += cat({out.empty() ? "" : " | ", values.size() > 1 ? cat({"(", term, ")"}) : term});
+        for (const comparison_case& c : cases.holds) {
+            std::vector<std::string> terms;
+            const auto term = [&](const integer_mention& m, const char* op, std::int64_t x) {
+                terms.push_back(cat({name(m.first, m.second, drop_primes), op, std::to_string(x - s_.variables[m.first].low)}));
+            };
+            for (const auto& [key, x] : c.values)
+                if (key != *cases.inner) term(key, " = ", x);
+            const variable& inner = s_.variables[cases.inner->first];
+            if (c.low == c.high) {
+                term(*cases.inner, " = ", c.low);
+            } else {
+                if (c.low > inner.low) term(*cases.inner, " >= ", c.low);
+                if (c.high < inner.high) term(*cases.inner, " <= ", c.high);
+            }
+            std::string joined;
+            for (const std::string& t : terms) joined += (joined.empty() ? "" : " & ") + t;
+            out += cat({out.empty() ? "" : " | ", terms.size() > 1 ? cat({"(", joined, ")"}) : joined});
         }
         return cat({"(", out, ")"});
     }

@@ -1,13 +1,13 @@
 #include <gr1x/error.hpp>
 #include <gr1x/spec_writer.hpp>
 
-#include "convert/comparison.hpp"
 #include "convert/spc_writer.hpp"
 #include "parse/front_ends.hpp"
 
-#include <functional>
+#include <algorithm>
+#include <cstdint>
 #include <map>
-#include <set>
+#include <string>
 #include <vector>
 
 namespace gr1x {
@@ -24,6 +24,104 @@ std::uint32_t bits_for(std::uint64_t domain) {
     while ((std::uint64_t{1} << bits) < domain) ++bits;
     return bits;
 }
+
+// A comparison over integers, written in slugsin as a circuit over the integers' stored bits:
+// ripple-carry sums and a comparator. A gate read more than once (a carry, a half sum, a bit of
+// a sum) is a slot of one `$` buffer, so it is written once, as slugs' own structuredslugs
+// compiler does. Spelling out the values for which the comparison holds grows
+// with the product of the domains instead (`moving_obstacle_96x96`: 20 MB of slugsin).
+class comparison_circuit {
+public:
+    /// A bit: a constant, a literal, a `? k` reference or the negation of one of those; or a
+    /// formula over those (`compound`), written where it is read unless it is stored as a slot.
+    struct bit {
+        std::string text;
+        bool compound;
+        bool operator==(const bit& o) const { return text == o.text; }
+    };
+    using number = std::vector<bit>;  ///< least significant bit first
+
+    static bit literal(std::string text) { return {std::move(text), false}; }
+
+    static inline const bit zero{"0", false}, one{"1", false};
+
+    static number constant(std::uint64_t value) {
+        number out;
+        for (; value; value >>= 1) out.push_back(value & 1 ? one : zero);
+        return out;
+    }
+
+    bit negate(const bit& a) {
+        if (a == zero || a == one) return a == zero ? one : zero;
+        return {a.text.starts_with("! ") ? a.text.substr(2) : "! " + a.text, a.compound};
+    }
+    bit conjoin(const bit& a, const bit& b) {
+        if (a == zero || b == zero) return zero;
+        if (a == one || a == b) return b;
+        if (b == one) return a;
+        return gate("& ", a, b);
+    }
+    bit disjoin(const bit& a, const bit& b) {
+        if (a == one || b == one) return one;
+        if (a == zero || a == b) return b;
+        if (b == zero) return a;
+        return gate("| ", a, b);
+    }
+    bit differ(const bit& a, const bit& b) {
+        if (a == zero || b == zero) return a == zero ? b : a;
+        if (a == one || b == one) return negate(a == one ? b : a);
+        if (a == b) return zero;
+        return gate("^ ", a, b);
+    }
+
+    number add(const number& a, const number& b) {
+        number out;
+        bit carry = zero;
+        for (std::size_t k = 0; k < std::max(a.size(), b.size()); ++k) {
+            const bit x = at(a, k), y = at(b, k), half = shared(differ(x, y));
+            out.push_back(shared(differ(half, carry)));
+            carry = shared(disjoin(conjoin(x, y), conjoin(carry, half)));
+        }
+        if (carry != zero) out.push_back(carry);
+        return out;
+    }
+
+    bit equal(const number& a, const number& b) {
+        bit all = one;
+        for (std::size_t k = 0; k < std::max(a.size(), b.size()); ++k) all = conjoin(all, negate(differ(at(a, k), at(b, k))));
+        return all;
+    }
+    bit less(const number& a, const number& b) {
+        bit below = zero;  // a < b on the bits below k
+        for (std::size_t k = 0; k < std::max(a.size(), b.size()); ++k) {
+            const bit x = at(a, k), y = at(b, k);
+            below = disjoin(conjoin(negate(x), y), conjoin(negate(differ(x, y)), below));
+        }
+        return below;
+    }
+
+    /// The formula of `result`, inside the buffer of the gates it reads.
+    std::string formula(const bit& result) const {
+        if (slots_.empty()) return result.text;
+        std::string out = "$ " + std::to_string(slots_.size() + 1);
+        for (const std::string& slot : slots_) out += " " + slot;
+        return out + " " + result.text;
+    }
+
+private:
+    static bit at(const number& n, std::size_t k) { return k < n.size() ? n[k] : zero; }
+
+    bit gate(const char* op, const bit& a, const bit& b) { return {op + a.text + " " + b.text, true}; }
+
+    // A bit that is read more than once, as a slot.
+    bit shared(const bit& a) {
+        if (!a.compound) return a;
+        slots_.push_back(a.text);
+        return literal("? " + std::to_string(slots_.size() - 1));
+    }
+
+    std::vector<std::string> slots_;
+};
 
 class writer {
 public:
@@ -85,24 +183,20 @@ private:
         for (const auto& [v, b] : bits_) {
             const variable& var = s_.variables[v];
             if (var.owner != owner || var.domain_size() == (std::uint64_t{1} << b.count())) continue;
-            std::string any;
-            for (std::int64_t x = var.low; x <= var.high; ++x) any = any.empty() ? code(v, x, trans) : "| " + code(v, x, trans) + " " + any;
+            comparison_circuit c;
+            const comparison_circuit::bit over = c.less(comparison_circuit::constant(static_cast<std::uint64_t>(var.high - var.low)), stored(v, trans));
             out += "## Variable limits: " + std::to_string(var.low) + "<=" + var.name + (trans ? "'" : "") + "<=" +
-                   std::to_string(var.high) + "\n" + any + "\n";
+                   std::to_string(var.high) + "\n" + c.formula(c.negate(over)) + "\n";
         }
         return out;
     }
 
-    // slugsin: the conjunction of bit literals that says integer `v` has value `x`.
-    std::string code(std::uint32_t v, std::int64_t x, bool next) const {
+    // slugsin: the bits of the value stored for integer `v` (its value less its lower bound).
+    comparison_circuit::number stored(std::uint32_t v, bool next) const {
         const integer_bits& b = bits_.at(v);
-        const auto stored = static_cast<std::uint64_t>(x - s_.variables[v].low);
-        std::string out = "1";
-        for (std::uint32_t k = 0; k < b.count(); ++k) {
-            const std::uint32_t weight = b.most_significant_first ? b.count() - 1 - k : k;
-            const std::string literal = ((stored >> weight) & 1U ? "" : "! ") + b.names[k] + (next ? "'" : "");
-            out = k == 0 ? literal : "& " + literal + " " + out;
-        }
+        comparison_circuit::number out(b.count(), comparison_circuit::zero);
+        for (std::uint32_t k = 0; k < b.count(); ++k)
+            out[b.most_significant_first ? b.count() - 1 - k : k] = comparison_circuit::literal(b.names[k] + (next ? "'" : ""));
         return out;
     }
 
@@ -112,7 +206,7 @@ private:
         std::string out;
         const bool comparison = n.op == expr_op::equal || n.op == expr_op::less || n.op == expr_op::less_equal;
         if (slugsin_ && comparison) {
-            out = expand_comparison(id);
+            out = comparison_formula(id);
         } else if (slugsin_) {
             switch (n.op) {
                 case expr_op::constant: out = n.value ? "1" : "0"; break;
@@ -154,16 +248,31 @@ private:
         return constant.value < v.low || constant.value > v.high;
     }
 
-    // A comparison over integers, in slugsin: the disjunction, over the values of its integer
-    // variables that satisfy it, of their codes.
-    std::string expand_comparison(expr_id id) {
-        std::string out = "0";
-        for (const detail::integer_values& values : detail::expand_comparison(s_, id, "in slugsin; write structuredslugs instead").holds) {
-            std::string term = "1";
-            for (const auto& [key, x] : values) term = "& " + code(key.first, x, key.second) + " " + term;
-            out = "| " + term + " " + out;
+    // A comparison over integers, in slugsin. Both sides become sums of stored values, which
+    // are never negative; the constants, and the variables' lower bounds, net out to one
+    // number that is added to the side where it is positive.
+    std::string comparison_formula(expr_id id) {
+        const expr_node& n = s_.exprs[id];
+        comparison_circuit c;
+        std::int64_t surplus = 0;  // of the left side's constants over the right side's
+        comparison_circuit::number lhs = stored_sum(c, n.lhs, surplus, 1), rhs = stored_sum(c, n.rhs, surplus, -1);
+        comparison_circuit::number& larger = surplus > 0 ? lhs : rhs;
+        larger = c.add(larger, comparison_circuit::constant(static_cast<std::uint64_t>(surplus > 0 ? surplus : -surplus)));
+        switch (n.op) {
+            case expr_op::equal: return c.formula(c.equal(lhs, rhs));
+            case expr_op::less: return c.formula(c.less(lhs, rhs));
+            default: return c.formula(c.negate(c.less(rhs, lhs)));
         }
-        return out;
+    }
+
+    comparison_circuit::number stored_sum(comparison_circuit& c, expr_id id, std::int64_t& surplus, int sign) const {
+        const expr_node& n = s_.exprs[id];
+        switch (n.op) {
+            case expr_op::constant: surplus += sign * n.value; return {};
+            case expr_op::variable: surplus += sign * s_.variables[n.var].low; return stored(n.var, n.next);
+            case expr_op::sum: return c.add(stored_sum(c, n.lhs, surplus, sign), stored_sum(c, n.rhs, surplus, sign));
+            default: throw internal_error("a Boolean term inside a comparison");
+        }
     }
 
     const spec& s_;

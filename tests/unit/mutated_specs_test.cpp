@@ -153,7 +153,7 @@ TEST_CASE("mutated specs: every parser returns a spec or errors at a line, and w
             try {
                 written = write_spec(*r.spec, to, {.region_variable = r.location_variable});
             } catch (const usage_error&) {
-                continue;  // a comparison too large for slugsin's bits, or a name the format cannot hold
+                continue;  // a comparison too large for gr1c, or a name the format cannot hold
             }
             INFO("written as " << format_name(to) << ":\n" << written);
             const parse_result again = parse_string(written, to, "converted");

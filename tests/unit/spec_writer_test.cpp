@@ -53,6 +53,37 @@ TEST_CASE("integers in slugsin: slugs' bit names, range limits, or LTLMoP's regi
     CHECK_THROWS_AS(write_spec(s, input_format::ltlmop), usage_error);
 }
 
+TEST_CASE("comparisons written as slugsin circuits or as gr1c cases hold for exactly the values they hold for", "[writer]") {
+    // Every pair of values, pinned in ENV_INIT: the game has an initial state exactly when the
+    // comparison holds there. a's range is not a power of two; c has one value and no bits.
+    for (const char* comparison : {"a = b", "a < b", "a <= b", "b < a", "a + 1 <= b + 3", "a + b = 7", "a + b + c < 12",
+                                   "a = 4", "4 = a", "a + 2 < 5", "b <= 0", "a + b = b + a", "c = 3", "c + a < 9",
+                                   "a + a + a = b + 10", "a + b <= 1"}) {
+        for (int a = 2; a <= 7; ++a) {
+            for (int b = 0; b <= 4; ++b) {
+                const spec s = parse_ok("[INPUT]\na:2...7\nb:0...4\nc:3...3\n[ENV_INIT]\n" + std::string(comparison) + "\na = " +
+                                            std::to_string(a) + "\nb = " + std::to_string(b) + "\n",
+                                        input_format::structuredslugs);
+                for (input_format to : {input_format::slugsin, input_format::spc}) {
+                    const std::string text = write_spec(s, to);
+                    INFO(comparison << " at a = " << a << ", b = " << b << "\n" << text);
+                    CHECK(compile(parse_ok(text, to)).initial().states.size() == compile(s).initial().states.size());
+                }
+            }
+        }
+    }
+}
+
+TEST_CASE("a comparison in slugsin grows with the integers' bits, not with their values", "[writer]") {
+    // slugs' moving-obstacle benchmarks compare sums over 96 positions; spelt out value by
+    // value, one such line took 20 MB.
+    const spec s = parse_ok("[INPUT]\nx:0...95\n[OUTPUT]\nm:0...2\n[SYS_TRANS]\nx' + 1 <= x + m & x + m <= x' + 1\n",
+                            input_format::structuredslugs);
+    const std::string text = write_spec(s, input_format::slugsin);
+    CHECK(text.size() < 3000);
+    CHECK(solve(compile(parse_ok(text, input_format::slugsin))).realizable == solve(compile(s)).realizable);
+}
+
 TEST_CASE("a name structuredslugs cannot read back is refused instead of written", "[writer]") {
     // slugsin takes any name without blanks: a lone bit name is a Boolean, and gr1c's X is no keyword there.
     for (const auto& [text, format] : {std::pair{"[INPUT]\nobs@1\n[ENV_TRANS]\nobs@1'\n", input_format::slugsin},
