@@ -36,15 +36,14 @@ struct comparison_cases {
 
 /// Tries every combination of values of the integers `comparison` mentions, the one with the
 /// largest domain (the last of those) innermost, so that a case gives a run of its values (a
-/// linear comparison holds on one run). More than 65536 cases of the others, or 2^24 combinations in all, throw
-/// usage_error naming `target`.
+/// linear comparison holds on one run). More than 65536 cases of the others, or 2^24
+/// combinations in all, throw usage_error naming `target`.
 inline comparison_cases expand_comparison(const spec& s, expr_id comparison, const std::string& target) {
     integer_values value;
     comparison_cases out;
     std::function<void(expr_id)> collect = [&](expr_id e) {
         const expr_node& n = s.exprs[e];
-        if (n.op == expr_op::variable && value.try_emplace({n.var, n.next}, s.variables[n.var].low).second)
-            out.combinations *= s.variables[n.var].domain_size();
+        if (n.op == expr_op::variable) value.try_emplace({n.var, n.next}, s.variables[n.var].low);
         if (n.op != expr_op::constant && n.op != expr_op::variable) {
             collect(n.lhs);
             if (n.op != expr_op::negation) collect(n.rhs);
@@ -52,13 +51,18 @@ inline comparison_cases expand_comparison(const spec& s, expr_id comparison, con
     };
     collect(comparison);
     const auto domain = [&](const integer_mention& m) { return s.variables[m.first].domain_size(); };
+    constexpr std::uint64_t most = std::uint64_t{1} << 24;
     std::uint64_t inner_size = 1;
-    for (const auto& [key, x] : value)
+    for (const auto& [key, x] : value) {
+        // Saturated, so that domains of up to 10^12 values cannot wrap the product around.
+        out.combinations = domain(key) > most / out.combinations ? most + 1 : out.combinations * domain(key);
         if (domain(key) >= inner_size) out.inner = key, inner_size = domain(key);
-    const std::uint64_t outer = out.combinations / inner_size;
-    if (outer > 65536 || out.combinations > (std::uint64_t{1} << 24))
+    }
+    if (out.combinations > most || out.combinations / inner_size > 65536)
         throw usage_error("a comparison over " + std::to_string(value.size()) + " integers has " +
-                          std::to_string(out.combinations) + " value combinations, too many to write " + target);
+                          (out.combinations > most ? "more than 16777216" : std::to_string(out.combinations)) +
+                          " value combinations, too many to write " + target);
+    const std::uint64_t outer = out.combinations / inner_size;
     std::function<std::int64_t(expr_id)> eval = [&](expr_id e) -> std::int64_t {
         const expr_node& n = s.exprs[e];
         switch (n.op) {

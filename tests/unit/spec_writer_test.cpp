@@ -84,6 +84,15 @@ TEST_CASE("a comparison in slugsin grows with the integers' bits, not with their
     CHECK(solve(compile(parse_ok(text, input_format::slugsin))).realizable == solve(compile(s)).realizable);
 }
 
+TEST_CASE("a comparison with too many values for gr1c is refused, even when their count passes 2^64", "[writer]") {
+    // 2^31 values each (as many as gr1c's numbers count): 2^93 combinations, which a 64-bit
+    // product wraps around to 0. The writer then found no case, and wrote []False.
+    const spec s = parse_ok("[INPUT]\nx:0...2147483647\ny:0...2147483647\nz:0...2147483647\n[ENV_TRANS]\nx' + y' = z'\n",
+                            input_format::structuredslugs);
+    CHECK_THROWS_AS(write_spec(s, input_format::spc), usage_error);
+    CHECK_NOTHROW(parse_ok(write_spec(s, input_format::slugsin), input_format::slugsin));  // 31 bits each
+}
+
 TEST_CASE("a name structuredslugs cannot read back is refused instead of written", "[writer]") {
     // slugsin takes any name without blanks: a lone bit name is a Boolean, and gr1c's X is no keyword there.
     for (const auto& [text, format] : {std::pair{"[INPUT]\nobs@1\n[ENV_TRANS]\nobs@1'\n", input_format::slugsin},
