@@ -64,6 +64,9 @@ compiled_spec::compiled_spec(const spec& s, bool drop_unread) : layout(s.variabl
     auto solver = [&](section sec, std::vector<slot_id> free, const std::vector<slot_id>& late) {
         return std::make_unique<section_solver>(std::move(parts[static_cast<std::size_t>(sec)]), std::move(free), late, layout);
     };
+    std::vector<bool> sys_init_reads(n, false);
+    for (const program& p : parts[static_cast<std::size_t>(section::sys_init)])
+        for (slot_id slot : p.support) sys_init_reads[slot % n] = true;
     env_init = solver(section::env_init, slots_of(inputs, false), {});
     sys_init = solver(section::sys_init, slots_of(outputs, false), {});
     env_trans = solver(section::env_trans, slots_of(inputs, true), {});
@@ -99,12 +102,15 @@ compiled_spec::compiled_spec(const spec& s, bool drop_unread) : layout(s.variabl
             replies_differ_in_goals |= drop_unread && !reads_kept({next_begin, g.code.support.end()});
         }
     stored_mask.assign(layout.words, 0);
+    group_mask.assign(layout.words, 0);
     for (std::uint32_t v = 0; v < n; ++v) {
         const bool keep = !drop_unread || read[v];
         layout.stored[v] = keep;
         if (!keep) (s.variables[v].owner == player::env ? drops_input : drops_output) = true;
         const state_layout::field& f = layout.fields[v];
-        if (keep && f.width > 0) stored_mask[f.word] |= ((std::uint64_t{1} << f.width) - 1) << f.shift;
+        const std::uint64_t bits = f.width > 0 ? ((std::uint64_t{1} << f.width) - 1) << f.shift : 0;
+        if (keep) stored_mask[f.word] |= bits;
+        if (s.variables[v].owner == player::env && (keep || sys_init_reads[v])) group_mask[f.word] |= bits;
     }
 }
 

@@ -34,6 +34,9 @@ struct compiled_spec {
     std::vector<program> step_goal_programs;  // the goals that read the whole step: env's, then sys'
 
     std::vector<std::uint64_t> stored_mask;  // per state word: the bits of stored variables
+    // Per state word: the bits of the inputs that tell initial groups apart, those stored and
+    // those SYS_INIT reads. Initial inputs equal on these give the same group.
+    std::vector<std::uint64_t> group_mask;
     bool drops_input = false;                // some input is not stored, so moves may coincide
     bool drops_output = false;               // some output is not stored
     // Some goal evaluated on the reply edges reads a variable that is not stored: replies that

@@ -494,7 +494,10 @@ private:
 
 /// Adds the initial states to `out`, grouped for the `ae` semantics (see initial_states), each
 /// numbered by insert(packed state); `max_memory_bytes` as for expander. Calls check_memory()
-/// after every 4096 new states: 2^24 initial states take 400 MiB before any expansion.
+/// after every 4096 new states: 2^24 initial states take 400 MiB before any expansion. Initial
+/// inputs that differ only in inputs the states leave out (and SYS_INIT does not read) give one
+/// group: 7^6 valuations of six such inputs made 117 649 copies of one group, each of them
+/// enumerating SYS_INIT anew.
 template <class Insert, class Check>
 void add_initial_states(const compiled_spec& c, std::uint64_t max_memory_bytes, initial_states& out, Insert&& insert,
                         Check&& check_memory) {
@@ -506,10 +509,16 @@ void add_initial_states(const compiled_spec& c, std::uint64_t max_memory_bytes, 
     // Per state: 1 + the last group that lists it. Valuations that differ only in variables the
     // states leave out are one state, listed once per group.
     std::vector<std::uint32_t> listed_in;
+    detail::state_table groups(w);  // the inputs' group_mask bits, once per group
     c.env_init->prepare(*env_ws, slots);
     c.env_init->solve(*env_ws, slots, inputs);
     for (std::size_t i = 0; i < inputs.size(); i += w) {
         const std::span<const std::uint64_t> x(inputs.data() + i, w);
+        if (c.drops_input) {
+            for (std::uint32_t k = 0; k < w; ++k) state[k] = x[k] & c.group_mask[k];
+            const std::uint32_t known = groups.size();
+            if (groups.insert(state, hash_state(state)) < known) continue;
+        }
         c.load(slots, x, 0, c.inputs);
         outputs.clear();
         c.sys_init->prepare(*sys_ws, slots);

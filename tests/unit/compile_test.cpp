@@ -259,6 +259,23 @@ TEST_CASE("variables that no formula reads are neither stored nor enumerated", "
     CHECK(kept.num_states() == 2 * compile_text("[INPUT]\na\n[OUTPUT]\nb\n" + sections, input_format::structuredslugs, every_variable()).num_states());
 }
 
+TEST_CASE("initial inputs that differ only where the states leave them out give one initial group", "[compile]") {
+    // x1..x4 are read only as next values, so the states leave their current values out, and
+    // ENV_INIT allows all 4^4 of them. z is left out too, but SYS_INIT reads it: its two values
+    // give two groups. (Seven such inputs of slugs' cinderella, written as slugsin, made 117 649
+    // groups and would not compile in 90 s.)
+    const std::string text =
+        "[INPUT]\nx1:0...3\nx2:0...3\nx3:0...3\nx4:0...3\nz\n[OUTPUT]\ny\n[ENV_TRANS]\nx1' + x2' + x3' + x4' <= 3\n"
+        "[SYS_INIT]\ny <-> z\n[SYS_TRANS]\ny' <-> y | x1' = 3\n[SYS_LIVENESS]\ny\n";
+    const game g = compile_text(text);
+    CHECK(g.initial().groups() == 2);
+    CHECK(g.initial().states.size() == 2);
+    const game kept = compile_text(text, input_format::structuredslugs, every_variable());
+    CHECK(kept.initial().groups() == 512);
+    for (init_mode mode : {init_mode::ae, init_mode::all})
+        CHECK(solve(g, {.init = mode}).realizable == solve(kept, {.init = mode}).realizable);
+}
+
 TEST_CASE("a state limit stops the build with a limit_error that says how far it got", "[compile]") {
     const std::string counter = "[OUTPUT]\nc:0...99\n[SYS_INIT]\nc = 0\n[SYS_TRANS]\nc' = c + 1 | c = 99\n";
     CHECK(compile_text(counter).num_states() == 100);
