@@ -23,13 +23,13 @@ add_executable(gr1x
   gr1x/analyze.cpp
   gr1x/generate.cpp
   gr1x/play.cpp
-  gr1x/huge_pages.cpp
+  gr1x/allocator.cpp
 )
 target_link_libraries(gr1x PRIVATE gr1x_cli_common gr1x_build_flags)
 
 # `gr1x serve` runs this helper, which alone links cpp-httplib: loading it (and OpenSSL through
 # it) would add about 2 ms to the start of every other gr1x command.
-add_executable(gr1x-serve gr1x/serve_main.cpp gr1x/serve.cpp gr1x/huge_pages.cpp)
+add_executable(gr1x-serve gr1x/serve_main.cpp gr1x/serve.cpp gr1x/allocator.cpp)
 target_include_directories(gr1x-serve PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gr1x-serve PRIVATE gr1x_cli_common PkgConfig::httplib Threads::Threads gr1x_build_flags)
 add_dependencies(gr1x gr1x-serve)

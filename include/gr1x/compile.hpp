@@ -52,4 +52,8 @@ struct compile_options {
 /// it so too. Throws limit_error when a limit of `options` is reached.
 game compile(const spec& s, const compile_options& options = {});
 
+/// The memory limit that a max_memory_bytes of 0 stands for, here and in solve_options and the
+/// machines: three quarters of the physical memory.
+std::uint64_t default_max_memory_bytes();
+
 }  // namespace gr1x

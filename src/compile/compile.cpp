@@ -151,6 +151,7 @@ private:
     static constexpr std::uint32_t batch_states = 64;
     static constexpr std::uint64_t batch_replies = std::uint64_t{1} << 16;
     static constexpr std::uint64_t max_kept_batch_bytes = std::uint64_t{64} << 20;
+    static constexpr std::size_t check_memory_every = std::size_t{1} << 16;  // replies merged
 
     node_id insert(std::span<const std::uint64_t> state) { return insert(state, detail::hash_state(state)); }
     node_id insert(std::span<const std::uint64_t> state, std::uint64_t hash) {
@@ -270,6 +271,10 @@ private:
                     if (reply + detail::state_table::prefetch_distance < e.target_hashes.size())
                         table_.prefetch(e.target_hashes[reply + detail::state_table::prefetch_distance]);
                     const node_id t = insert(std::span(e.targets.data() + reply * w, w), e.target_hashes[reply]);
+                    // One batch can hold millions of replies: the game can pass the limit far
+                    // before the batch is merged (a state with 2^22 successors, each new, on one
+                    // thread under a limit of 256 MiB: 309 MB at the peak, 293 MB checking here).
+                    if (reply % check_memory_every == check_memory_every - 1) check_memory();
                     // Without the dropped variables, different replies can reach the same state.
                     if (dedupe) {
                         if (last_serial_.size() <= t) {
@@ -545,5 +550,7 @@ private:
 game compile(const spec& s, const compile_options& options) {
     return builder(s, options).build();
 }
+
+std::uint64_t default_max_memory_bytes() { return detail::memory_limit(0); }
 
 }  // namespace gr1x

@@ -228,9 +228,27 @@ TEST_CASE("check exits 3 with a message, not a crash, when memory runs out", "[c
 #endif
 }
 
+TEST_CASE("the memory limit bounds all the memory of a run, the buffers of the successors included", "[cli]") {
+#if defined(__SANITIZE_ADDRESS__)
+    WARN("skipped: sanitizer builds keep their own operator new, which is not capped (tools/gr1x/allocator.cpp)");
+#else
+    // The first state has 2^22 successors, each a state with as many: the game's estimate passes
+    // 128 MiB only once they are merged, and before the heap's cap they took 258 MiB at the peak.
+    const std::string spec = write_temp("burst.structuredslugs",
+                                        "[INPUT]\nx:0...2047\n[OUTPUT]\ny:0...2047\n[ENV_INIT]\nx = 0\n[SYS_INIT]\ny = 0\n"
+                                        "[ENV_TRANS]\nx' + x != 2047\n[SYS_TRANS]\ny' + y != 2047\ny' + x' != 2047\n");
+    const auto r = run_process(gr1x_cli + " check --threads 2 --max-memory 128 " + spec);
+    CHECK(r.exit_code == 3);
+    CHECK(r.out.empty());
+    CHECK(r.err.find("memory limit reached") != std::string::npos);
+    // The cap is 128 + 64 MiB of heap; the rest is the executable, its libraries and stacks.
+    CHECK(r.peak_rss_kib <= (128 + 64 + 24) * 1024);
+#endif
+}
+
 TEST_CASE("gr1x advises its heap, and nothing else below it, for transparent huge pages", "[cli]") {
 #if defined(__SANITIZE_ADDRESS__)
-    WARN("skipped: sanitizer builds keep their own operator new (tools/gr1x/huge_pages.cpp)");
+    WARN("skipped: sanitizer builds keep their own operator new (tools/gr1x/allocator.cpp)");
 #else
     if (!std::filesystem::exists("/sys/kernel/mm/transparent_hugepage")) {
         WARN("skipped: this kernel has no transparent huge pages");

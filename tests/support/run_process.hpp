@@ -1,10 +1,13 @@
 #pragma once
-// Runs a command line (through /bin/sh) and captures its exit code, stdout and stderr; and
-// small file helpers for the command-line tests.
+// Runs a command line (through /bin/sh) and captures its exit code, stdout, stderr and peak
+// memory; and small file helpers for the command-line tests.
 
+#include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 
 #include <array>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -18,6 +21,7 @@ struct process_result {
     int exit_code = -1;
     std::string out;
     std::string err;
+    long peak_rss_kib = 0;  ///< the largest resident set of the shell and what it ran
 };
 
 inline std::string read_file(const std::string& path) {
@@ -44,9 +48,19 @@ inline process_result run_process(const std::string& command) {
     close(out_fd);
     close(err_fd);
     const std::string full = command + " >" + out_name + " 2>" + err_name;
-    const int status = std::system(full.c_str());
     process_result r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    // wait4, not std::system: its usage is this child's (and what the child waited for) alone,
+    // where getrusage(RUSAGE_CHILDREN) would be the largest of every child so far.
+    const char* argv[] = {"sh", "-c", full.c_str(), nullptr};
+    pid_t pid = 0;
+    int status = 0;
+    rusage usage{};
+    if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) == 0) {
+        while (wait4(pid, &status, 0, &usage) < 0 && errno == EINTR) {
+        }
+        r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        r.peak_rss_kib = usage.ru_maxrss;
+    }
     r.out = read_file(out_name);
     r.err = read_file(err_name);
     std::remove(out_name);

@@ -1,5 +1,5 @@
 #include "common.hpp"
-#include "huge_pages.hpp"
+#include "allocator.hpp"
 
 #include <fmt/core.h>
 
@@ -49,7 +49,8 @@ void common_options::add_game_options(CLI::App& command) {
     command.add_option("--max-states", max_states, "stop with exit code 3 after this many states; 0 = no limit")
         ->default_val(0);
     command.add_option("--max-memory", max_memory_mib,
-                       "stop with exit code 3 when the game, or the game and the solver's working memory (and for synth and counter the machine), would need more MiB than this; 0 = 3/4 of the RAM")
+                       "stop with exit code 3 when the game, or the game and the solver's working memory (and for synth and counter the machine), would need more MiB than this, "
+                       "or when all the memory in use would pass it by more than 64 MiB; 0 = 3/4 of the RAM")
         ->default_val(0);
 }
 
@@ -82,6 +83,11 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 namespace {
+
+// What the heap may hold beside the memory --max-memory bounds (cap_heap): the spec, the compiled
+// formulas, and each thread's caches, which the library's estimates leave out.
+constexpr std::uint64_t heap_beside_limit = std::uint64_t{64} << 20;
+std::uint64_t heap_cap_bytes = 0;  // what load_spec set
 
 // Who ends the run: the command, writing its result, or the time limit's watchdog.
 enum run_end : int { working, writing, timed_out };
@@ -133,6 +139,8 @@ void start_time_limit(double seconds) {
 
 loaded_spec load_spec(const common_options& o) {
     start_time_limit(o.max_seconds);
+    heap_cap_bytes = (o.max_memory_mib == 0 ? default_max_memory_bytes() : o.max_memory_mib << 20) + heap_beside_limit;
+    cap_heap(heap_cap_bytes);
     note_work("parsing " + o.spec_path);
     const auto start = std::chrono::steady_clock::now();
     std::optional<input_format> format = o.format.empty() ? format_from_path(o.spec_path) : format_from_name(o.format);
@@ -306,7 +314,7 @@ int run_command(const std::function<int()>& body) {
     // raises this threshold up to 32 MiB as large blocks are freed, and then the builder's freed
     // arrays stay in the heap beside the game: peak RSS on gridworld_40 (15 M edges, 2 threads)
     // was 16.0-16.5 bytes per edge, with a fixed 1 MiB 15.6-15.8. (operator new maps its own
-    // blocks of this size, huge_pages.cpp.)
+    // blocks of this size, allocator.cpp.)
     mallopt(M_MMAP_THRESHOLD, static_cast<int>(own_mapping_from));
     // Freed memory at the top of the heap stays there for the next blocks: by default glibc gives
     // back all over 128 KiB, and the solver's bit sets of every iteration (336 KiB each on
@@ -314,7 +322,7 @@ int run_command(const std::function<int()>& body) {
     // (bench/README.md): gridworld_40 0.87 -> 0.74 s, peak RSS the same. The builder still
     // trims before the game's arrays are allocated (compile.cpp, release_freed_memory).
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
-    // The heaps grow in large steps that operator new advises for huge pages (huge_pages.cpp),
+    // The heaps grow in large steps that operator new advises for huge pages (allocator.cpp),
     // unless the address space is limited (ulimit -v), where each step would count against it.
     rlimit address_space{};
     if (getrlimit(RLIMIT_AS, &address_space) == 0 && address_space.rlim_cur == RLIM_INFINITY)
@@ -329,7 +337,18 @@ int run_command(const std::function<int()>& body) {
         std::cerr << "gr1x: error: " << e.what() << '\n';
         return exit_limit;
     } catch (const std::bad_alloc&) {
-        std::cerr << "gr1x: error: out of memory (try --max-states or --max-memory to stop earlier)\n";
+        if (!heap_cap_reached()) {
+            std::cerr << "gr1x: error: out of memory (try --max-states or --max-memory to stop earlier)\n";
+            return exit_limit;
+        }
+        std::string doing;
+        {
+            const std::lock_guard lock(work_mutex());
+            doing = work_text();
+        }
+        std::cerr << fmt::format("gr1x: error: memory limit reached: the work would hold more than {} MiB (the limit of "
+                                 "--max-memory and {} MiB beside it){}\n",
+                                 heap_cap_bytes >> 20, heap_beside_limit >> 20, doing.empty() ? "" : "; " + doing);
         return exit_limit;
     } catch (const std::exception& e) {
         std::cerr << "gr1x: internal error: " << e.what() << '\n';

@@ -1,6 +1,6 @@
-// The gr1x executables' global operator new: it asks for transparent huge pages (madvise: where
+// The gr1x executables' global operator new. It asks for transparent huge pages (madvise: where
 // the kernel's THP mode is "madvise", as on the VM of bench/README.md, it gives them only on
-// request) for all the memory new hands out.
+// request) for all the memory new hands out, and it keeps the heap under the cap of cap_heap.
 // The game's arrays and the builder's buffers are written right after they are allocated, and
 // where the first touch of a 4 KiB page is expensive (on the 2-core VM of bench/README.md, about
 // 15 microseconds a page) those faults cost more than the work.
@@ -17,10 +17,17 @@
 //   `heap_step` (run_command sets M_TOP_PAD), which hold whole huge pages: networks
 //   685 -> 236 page faults, 21.1 -> 16.1 ms.
 //
+// The cap makes --max-memory hold for all the memory the work takes: the library stops where its
+// estimate of the game, or of the solver's and the machines' memory, passes the limit, but the
+// buffers of the batches being expanded, or of one state with millions of successors, come on top.
+// Under --max-memory 1024 a spec of 2^24 initial states with as many successors each held 1.6 GiB
+// at the peak (1.09 GiB with the cap), and the spec of the CLI test whose first state has 2^22
+// successors 258 MiB under --max-memory 128 on two threads (197 MiB).
+//
 // A process-wide policy, so it lives in the executables and not in the library. Sanitizer
 // builds keep their own allocator, which checks that new and delete are paired.
 
-#include "huge_pages.hpp"
+#include "allocator.hpp"
 
 #include <sys/mman.h>
 #include <unistd.h>
@@ -30,12 +37,49 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <malloc.h>
 #include <mutex>
 #include <new>
+
+namespace {
+
+constinit std::atomic<std::uint64_t> heap_cap{~std::uint64_t{0}};
+constinit std::atomic<bool> cap_reached{false};
+
+}  // namespace
+
+void gr1x::cli::cap_heap(std::uint64_t bytes) { heap_cap.store(bytes, std::memory_order_relaxed); }
+bool gr1x::cli::heap_cap_reached() { return cap_reached.load(std::memory_order_relaxed); }
 
 #if !defined(__SANITIZE_ADDRESS__)
 
 namespace {
+
+// The bytes of the blocks handed out and not yet taken back, less what the threads have not
+// added yet: each thread adds its small blocks a MiB at a time, so that they do not all write
+// one cache line at every new and delete.
+constinit std::atomic<std::int64_t> heap_bytes{0};
+constexpr std::int64_t add_every = std::int64_t{1} << 20;
+thread_local constinit std::int64_t unadded_bytes = 0;
+
+// Counts a block of `bytes` in; false (and the block is not counted) when it would pass the cap.
+bool count_in(std::size_t bytes) {
+    unadded_bytes += static_cast<std::int64_t>(bytes);
+    if (unadded_bytes < add_every) return true;
+    const std::int64_t held = heap_bytes.fetch_add(unadded_bytes, std::memory_order_relaxed) + unadded_bytes;
+    unadded_bytes = 0;
+    if (held <= 0 || static_cast<std::uint64_t>(held) <= heap_cap.load(std::memory_order_relaxed)) return true;
+    heap_bytes.fetch_sub(static_cast<std::int64_t>(bytes), std::memory_order_relaxed);
+    cap_reached.store(true, std::memory_order_relaxed);
+    return false;
+}
+
+void count_out(std::size_t bytes) {
+    unadded_bytes -= static_cast<std::int64_t>(bytes);
+    if (unadded_bytes > -add_every) return;
+    heap_bytes.fetch_add(unadded_bytes, std::memory_order_relaxed);
+    unadded_bytes = 0;
+}
 
 constexpr std::uintptr_t huge_page = std::uintptr_t{2} << 20;
 constexpr std::uintptr_t thread_heap_span = std::uintptr_t{64} << 20;
@@ -102,21 +146,23 @@ public:
         return reinterpret_cast<void*>(block);
     }
 
-    /// Unmaps `block` if it was mapped here.
-    bool unmap(void* block) {
-        if (align_down(address(block), huge_page) != address(block)) return false;
+    /// Unmaps `block` if it was mapped here: its length then, else 0.
+    std::uintptr_t unmap(void* block) {
+        if (align_down(address(block), huge_page) != address(block)) return 0;
         const std::scoped_lock hold(lock_);
         for (std::size_t k = 0; k < count_; ++k) {
             if (blocks_[k].start != address(block)) continue;
-            munmap(block, blocks_[k].length);
+            const std::uintptr_t length = blocks_[k].length;
+            munmap(block, length);
             blocks_[k] = blocks_[--count_];
-            return true;
+            return length;
         }
-        return false;
+        return 0;
     }
 
-private:
     static constexpr std::uintptr_t page = 4096;
+
+private:
     struct mapping {
         std::uintptr_t start = 0, length = 0;
     };
@@ -127,17 +173,33 @@ private:
 
 constinit own_mappings big_blocks;
 
+// nullptr when the block would pass the cap, or memory ran out.
 void* allocate(std::size_t size) {
-    if (size >= gr1x::cli::own_mapping_from)
-        if (void* block = big_blocks.map(size)) return block;
+    if (size >= gr1x::cli::own_mapping_from) {
+        const std::uintptr_t length = align_up(size, own_mappings::page);
+        if (!count_in(length)) return nullptr;
+        if (void* block = big_blocks.map(length)) return block;
+        count_out(length);
+    }
     void* block = std::malloc(size == 0 ? 1 : size);
+    if (block == nullptr) return nullptr;
+    if (!count_in(malloc_usable_size(block))) {
+        std::free(block);
+        return nullptr;
+    }
     // (A large block that glibc maps when all own mappings are taken lies in no heap.)
-    if (block != nullptr && size < gr1x::cli::own_mapping_from) advise_heap_of(block);
+    if (size < gr1x::cli::own_mapping_from) advise_heap_of(block);
     return block;
 }
 
 void release(void* block) {
-    if (!big_blocks.unmap(block)) std::free(block);
+    if (block == nullptr) return;
+    if (const std::uintptr_t length = big_blocks.unmap(block)) {
+        count_out(length);
+        return;
+    }
+    count_out(malloc_usable_size(block));
+    std::free(block);
 }
 
 }  // namespace
