@@ -273,7 +273,7 @@ private:
                     const node_id t = insert(std::span(e.targets.data() + reply * w, w), e.target_hashes[reply]);
                     // One batch can hold millions of replies: the game can pass the limit far
                     // before the batch is merged (a state with 2^22 successors, each new, on one
-                    // thread under a limit of 256 MiB: 309 MB at the peak, 293 MB checking here).
+                    // thread under a limit of 256 MiB: 302 MiB at the peak, 286 MiB checking here).
                     if (reply % check_memory_every == check_memory_every - 1) check_memory();
                     // Without the dropped variables, different replies can reach the same state.
                     if (dedupe) {

@@ -246,6 +246,21 @@ TEST_CASE("the memory limit bounds all the memory of a run, the buffers of the s
 #endif
 }
 
+TEST_CASE("a memory limit that strikes while a strategy is written ends the run with exit 3", "[cli]") {
+#if defined(__SANITIZE_ADDRESS__)
+    WARN("skipped: sanitizer builds keep their own operator new, which is not capped (tools/gr1x/allocator.cpp)");
+#else
+    // The strategy (215 068 nodes) fits the library's estimate; writing it as JSON passes the cap
+    // of 200 + 64 MiB, and nlohmann::json allocates as it frees the unfinished tree: without room
+    // for that, the second bad_alloc ended the process with std::terminate (exit 134).
+    const std::string spec = "/tmp/gr1x_cli_test_gridworld_40.structuredslugs";
+    REQUIRE(run_process(gr1x_cli + " generate gridworld --width 40 --height 5 --obstacles 2 -o " + spec).exit_code == 0);
+    const auto r = run_process(gr1x_cli + " synth --threads 1 --max-memory 200 " + spec + " -o /dev/null");
+    CHECK(r.exit_code == 3);
+    CHECK(r.err.find("memory limit reached") != std::string::npos);
+#endif
+}
+
 TEST_CASE("gr1x advises its heap, and nothing else below it, for transparent huge pages", "[cli]") {
 #if defined(__SANITIZE_ADDRESS__)
     WARN("skipped: sanitizer builds keep their own operator new (tools/gr1x/allocator.cpp)");

@@ -62,13 +62,21 @@ constinit std::atomic<std::int64_t> heap_bytes{0};
 constexpr std::int64_t add_every = std::int64_t{1} << 20;
 thread_local constinit std::int64_t unadded_bytes = 0;
 
+// Once a block is refused the run unwinds, and destructors may still allocate (nlohmann::json's
+// frees a tree with a stack of its own, and a bad_alloc there would end the process with
+// std::terminate: synth --max-memory 200 on gridworld_40 did, writing the strategy). They take
+// from this reserve beyond the cap.
+constexpr std::uint64_t unwinding_reserve = std::uint64_t{64} << 20;
+
 // Counts a block of `bytes` in; false (and the block is not counted) when it would pass the cap.
 bool count_in(std::size_t bytes) {
     unadded_bytes += static_cast<std::int64_t>(bytes);
     if (unadded_bytes < add_every) return true;
     const std::int64_t held = heap_bytes.fetch_add(unadded_bytes, std::memory_order_relaxed) + unadded_bytes;
     unadded_bytes = 0;
-    if (held <= 0 || static_cast<std::uint64_t>(held) <= heap_cap.load(std::memory_order_relaxed)) return true;
+    const std::uint64_t cap = heap_cap.load(std::memory_order_relaxed) +
+                              (cap_reached.load(std::memory_order_relaxed) ? unwinding_reserve : 0);
+    if (held <= 0 || static_cast<std::uint64_t>(held) <= cap) return true;
     heap_bytes.fetch_sub(static_cast<std::int64_t>(bytes), std::memory_order_relaxed);
     cap_reached.store(true, std::memory_order_relaxed);
     return false;

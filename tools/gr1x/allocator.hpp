@@ -18,7 +18,8 @@ inline constexpr std::size_t heap_step = std::size_t{64} << 20;
 /// From now on operator new throws std::bad_alloc instead of handing out a block that would
 /// bring the bytes of all the blocks it has handed out, and not yet taken back, past `bytes`.
 /// Each thread counts its blocks of less than a MiB a MiB at a time, so the cap may be passed by
-/// that much per thread. Sanitizer builds keep their own operator new, which this does not cap.
+/// that much per thread; once a block has been refused, 64 MiB more are let through for the run
+/// to unwind. Sanitizer builds keep their own operator new, which this does not cap.
 void cap_heap(std::uint64_t bytes);
 
 /// Whether operator new has refused a block for the cap.
