@@ -103,6 +103,12 @@ std::string& work_text() {
     return *t;
 }
 
+// What note_work said last, for the messages of the limits.
+std::string work_under_way() {
+    const std::lock_guard lock(work_mutex());
+    return work_text();
+}
+
 // Called before writing a result: after the time limit has struck, nothing is written and the
 // watchdog ends the process.
 void claim_output() {
@@ -125,11 +131,7 @@ void start_time_limit(double seconds) {
         std::this_thread::sleep_until(deadline);
         int expected = working;
         if (!run_end_state.compare_exchange_strong(expected, timed_out)) return;  // the result is being written
-        std::string doing;
-        {
-            const std::lock_guard lock(work_mutex());
-            doing = work_text();
-        }
+        const std::string doing = work_under_way();
         fmt::print(stderr, "{}gr1x: error: time limit reached: more than {} s of wall time (--max-seconds){}\n",
                    isatty(STDERR_FILENO) ? "\r\033[K" : "", seconds, doing.empty() ? "" : "; " + doing);
         std::fflush(stderr);
@@ -341,11 +343,7 @@ int run_command(const std::function<int()>& body) {
             std::cerr << "gr1x: error: out of memory (try --max-states or --max-memory to stop earlier)\n";
             return exit_limit;
         }
-        std::string doing;
-        {
-            const std::lock_guard lock(work_mutex());
-            doing = work_text();
-        }
+        const std::string doing = work_under_way();
         std::cerr << fmt::format("gr1x: error: memory limit reached: the work would hold more than {} MiB (the limit of "
                                  "--max-memory and {} MiB beside it){}\n",
                                  heap_cap_bytes >> 20, heap_beside_limit >> 20, doing.empty() ? "" : "; " + doing);
