@@ -23,6 +23,15 @@
 
 namespace gr1x::cli {
 
+namespace {
+
+// What the heap may hold beside the memory --max-memory bounds (cap_heap): the spec, the compiled
+// formulas, and each thread's caches, which the library's estimates leave out.
+constexpr std::uint64_t heap_beside_limit = std::uint64_t{64} << 20;
+std::uint64_t heap_cap_bytes = 0;  // what load_spec set
+
+}  // namespace
+
 void add_spec_options(CLI::App& command, std::string& spec_path, std::string& format) {
     command.add_option("SPEC", spec_path, "the specification file")->required();
     command.add_option("--format", format, "input format; default: from the file name (.slugsin, .structuredslugs, .spec, .spc)")
@@ -49,8 +58,10 @@ void common_options::add_game_options(CLI::App& command) {
     command.add_option("--max-states", max_states, "stop with exit code 3 after this many states; 0 = no limit")
         ->default_val(0);
     command.add_option("--max-memory", max_memory_mib,
-                       "stop with exit code 3 when the game, or the game and the solver's working memory (and for synth and counter the machine), would need more MiB than this, "
-                       "or when all the memory in use would pass it by more than 64 MiB; 0 = 3/4 of the RAM")
+                       fmt::format("stop with exit code 3 when the game, or the game and the solver's working memory (and for synth and counter the "
+                                   "machine), would need more MiB than this, or when all the memory in use would pass it by more "
+                                   "than {} MiB; 0 = 3/4 of the RAM",
+                                   heap_beside_limit >> 20))
         ->default_val(0);
 }
 
@@ -83,11 +94,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 namespace {
-
-// What the heap may hold beside the memory --max-memory bounds (cap_heap): the spec, the compiled
-// formulas, and each thread's caches, which the library's estimates leave out.
-constexpr std::uint64_t heap_beside_limit = std::uint64_t{64} << 20;
-std::uint64_t heap_cap_bytes = 0;  // what load_spec set
 
 // Who ends the run: the command, writing its result, or the time limit's watchdog.
 enum run_end : int { working, writing, timed_out };
